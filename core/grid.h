@@ -42,6 +42,13 @@ class CartesianGrid {
   std::array<std::vector<double>, 3> faces_;
 };
 
+// The faces of one axis [lo, hi] graded toward a block [block_lo, block_hi]: cells of size about
+// h inside the block, growing by `growth` per cell away from it up to h_max, the outer parts
+// scaled to end on lo and hi exactly; the cell count is rounded up to a multiple of `multiple`
+// (multigrid coarsening) by adding cells outside the block.
+std::vector<double> graded_faces(double lo, double hi, double block_lo, double block_hi, double h,
+                                 double growth, double h_max, int multiple);
+
 // A curvilinear structured grid given by its node positions (label grids of the Lagrangian solver).
 // Nodes (i, j, k), i fastest; xyz holds 3 components per node.
 struct CurvilinearGrid {

@@ -24,7 +24,11 @@ const std::vector<std::string>& metric_names() {
       "shake_iterations_mean",
       // sph: where the time goes (s) and the mean neighbour count inside the kernel support
       "neighbour_search_seconds", "interaction_seconds", "integration_seconds",
-      "neighbours_per_particle"};
+      "neighbours_per_particle",
+      // eulerian bodies: the surface-integral forces beside the momentum balance's, their
+      // relative difference, and how steady the drag is over the last tenth of the run
+      "drag_coefficient_surface", "lift_coefficient_surface", "force_balance_difference",
+      "drag_coefficient_change", "drag_coefficient_surface_max", "lift_coefficient_surface_max"};
   return names;
 }
 

@@ -53,6 +53,25 @@ double length_scale(const Scene& s) {
   return s.domain.length(1);
 }
 
+double coefficient_velocity(const Scene& s) {
+  if (s.reference.velocity) return *s.reference.velocity;
+  for (int side = 0; side < 2 * s.domain.dim; ++side) {
+    const Boundary& b = s.domain.sides[side];
+    if (b.kind != BoundaryKind::inflow || b.profile == InflowProfile::exact) continue;
+    double mean = b.inflow_velocity;
+    if (b.profile == InflowProfile::parabolic) {
+      for (int a = 1; a < s.domain.dim; ++a) mean *= 2.0 / 3.0;
+    }
+    return mean;
+  }
+  return velocity_scale(s);
+}
+
+double coefficient_length(const Scene& s) {
+  if (s.reference.length) return *s.reference.length;
+  return length_scale(s);
+}
+
 double fluid_volume(const Scene& s) {
   const Domain& d = s.domain;
   double v = 1.0;

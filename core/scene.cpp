@@ -13,6 +13,10 @@
 
 namespace parallax {
 
+double Boundary::inflow_factor(double t) const {
+  return sine_half_period > 0.0 ? std::sin(std::numbers::pi * t / sine_half_period) : 1.0;
+}
+
 const char* side_name(Side s) {
   static const char* names[] = {"left", "right", "bottom", "top", "back", "front"};
   return names[static_cast<int>(s)];

@@ -44,6 +44,9 @@ struct Boundary {
   bool slip = false;                // wall: free-slip instead of no-slip
   InflowProfile profile = InflowProfile::uniform;
   double inflow_velocity = 0.0;  // inflow: uniform speed, or the peak of the parabola
+  // inflow: a speed varying as sin(pi t / T) (the DFG 2D-3 case) when T = sine_half_period > 0
+  double sine_half_period = 0.0;
+  double inflow_factor(double t) const;
   bool moving() const { return kind == BoundaryKind::wall && wall_velocity.norm() > 0.0; }
 };
 
@@ -114,6 +117,9 @@ struct MonitorControl {
   std::vector<Probe> probes;
   std::vector<Gauge> gauges;
   std::vector<std::string> forces;  // body names
+  // Maxima and frequencies of the force signals are taken over t >= statistics_from (s), past the
+  // start-up transient.
+  double statistics_from = 0.0;
 };
 
 struct Reference {
@@ -122,6 +128,9 @@ struct Reference {
   std::optional<std::string> ghia;       // Ghia, Ghia & Shin column: "Re100", "Re400", "Re1000"
   std::optional<std::string>
       dam_break;  // front-position data sets: "koshizuka_oka", "martin_moyce"
+  // The velocity and length of force coefficients and Strouhal numbers, c = 2 F / (rho U^2 L):
+  // absent, the mean inflow velocity and the diameter of the first body.
+  std::optional<double> velocity, length;
 };
 
 // A pass/fail criterion on a metric, applied by the report and the validation tests.

@@ -40,9 +40,11 @@ Boundary wall(const YamlNode& node, const Domain& d, Side side) {
 }
 
 Boundary inflow(const YamlNode& node) {
-  node.only_keys({"profile", "velocity"});
+  node.only_keys({"profile", "velocity", "sine_half_period"});
   Boundary b;
   b.kind = BoundaryKind::inflow;
+  if (node.has("sine_half_period"))
+    b.sine_half_period = node.require("sine_half_period").positive();
   const std::string profile =
       node.get("profile") ? node.require("profile").choice({"uniform", "parabolic", "exact"})
                           : "uniform";

@@ -125,10 +125,20 @@ OutputControl output(const YamlNode& node) {
 }
 
 MonitorControl monitor(const YamlNode& node, const Scene& scene) {
-  node.only_keys({"interval", "probes", "gauges", "forces"});
+  node.only_keys({"interval", "probes", "gauges", "forces", "statistics_from"});
   MonitorControl m;
   const Domain& d = scene.domain;
   if (node.has("interval")) m.interval = node.require("interval").positive();
+  if (node.has("statistics_from")) {
+    m.statistics_from = node.require("statistics_from").non_negative();
+    if (m.statistics_from >= scene.time.end) {
+      node.require("statistics_from")
+          .fail(
+              fmt::format("'monitor.statistics_from' ({:g} s) must come before the end of the run "
+                          "({:g} s)",
+                          m.statistics_from, scene.time.end));
+    }
+  }
   if (const auto probes = node.get("probes")) {
     for (const auto& [name, value] : probes->entries()) {
       Probe p{name, value.vec(d.dim)};

@@ -113,9 +113,11 @@ SolverBlock solver_block(const YamlNode& node, const Domain& d, const OptionSche
 }  // namespace
 
 Reference reference(const YamlNode& node) {
-  node.only_keys({"source", "values", "ghia", "dam_break"});
+  node.only_keys({"source", "values", "ghia", "dam_break", "velocity", "length"});
   Reference r;
   r.source = node.text_or("source", "");
+  if (node.has("velocity")) r.velocity = node.require("velocity").positive();
+  if (node.has("length")) r.length = node.require("length").positive();
   if (const auto values = node.get("values")) {
     for (const auto& [name, value] : values->entries()) {
       if (!is_metric_name(name)) {

@@ -36,9 +36,9 @@ BoundaryConditions::BoundaryConditions(const Scene& scene, const Layout& layout)
       lo_(scene.domain.lo),
       length_(scene.domain.hi - scene.domain.lo) {
   for (int s = 0; s < 2 * layout.dim(); ++s) {
-    if (uses_exact(sides_[s])) unsteady_ = true;
+    if (uses_exact(sides_[s])) exact_ = make_exact_flow(scene);
+    if (uses_exact(sides_[s]) || sides_[s].sine_half_period > 0.0) unsteady_ = true;
   }
-  if (unsteady_) exact_ = make_exact_flow(scene);
 }
 
 bool BoundaryConditions::any_outflow() const {
@@ -61,7 +61,7 @@ Vec BoundaryConditions::value(Side s, const Vec& x, double t) const {
   const int a = side_axis(s);
   if (uses_exact(b)) return exact_->velocity(x, t);
   if (b.kind == BoundaryKind::inflow) {
-    double speed = b.inflow_velocity * (side_is_upper(s) ? -1.0 : 1.0);
+    double speed = b.inflow_velocity * b.inflow_factor(t) * (side_is_upper(s) ? -1.0 : 1.0);
     if (b.profile == InflowProfile::parabolic) {
       for (int c = 0; c < layout_.dim(); ++c) {
         if (c == a) continue;

@@ -39,6 +39,32 @@ OptionSchema option_schema() {
        {"rotational", "standard"}},
       {"stretch", OptionKind::numbers, std::vector<double>{},
        "tanh stretching per axis, clustering cells at both ends (0 or absent: uniform)"},
+      {"refine_box", OptionKind::numbers, std::vector<double>{},
+       "with bodies and a level's spacing: the block [lo_x, lo_y, hi_x, hi_y] of cells of that "
+       "size (default: 2 radii upstream, 6 downstream, across symmetric about the body to the "
+       "nearer "
+       "side of the box, at most 4 diameters)"},
+      {"growth",
+       OptionKind::number,
+       1.05,
+       "with bodies: the ratio of neighbouring cell sizes away from the refined block",
+       {},
+       1.0,
+       1.3},
+      {"max_spacing_ratio",
+       OptionKind::number,
+       4.0,
+       "with bodies: the largest cell over the refined block's spacing",
+       {},
+       1.0,
+       100.0},
+      {"force_box_margin",
+       OptionKind::number,
+       0.5,
+       "the momentum-balance box for forces reaches this many diameters beyond the body",
+       {},
+       0.1,
+       10.0},
       {"petsc", OptionKind::text, std::string(""),
        "PETSc options of the pressure solve, without prefix: \"-ksp_type cg -pc_type hypre\" "
        "(the command line's -pressure_... options win)"},
@@ -58,6 +84,10 @@ Settings Settings::from(const Options& o) {
   s.viscous_tolerance = o.number("viscous_tolerance");
   s.rotational = o.text("pressure_update") == "rotational";
   s.stretch = o.numbers("stretch");
+  s.refine_box = o.numbers("refine_box");
+  s.growth = o.number("growth");
+  s.max_spacing_ratio = o.number("max_spacing_ratio");
+  s.force_box_margin = o.number("force_box_margin");
   s.petsc = o.text("petsc");
   s.petsc_viscous = o.text("petsc_viscous");
   return s;

@@ -18,7 +18,13 @@ struct Settings {
   double viscous_tolerance = 1e-10;     // relative residual of the Crank–Nicolson solve
   bool rotational = true;               // the rotational pressure update (- nu/2 D u*)
   std::vector<double> stretch;          // tanh stretching per axis (0: uniform)
-  std::string petsc, petsc_viscous;     // PETSc options of the pressure and viscous solves
+  // A scene with bodies and a level given by `spacing`: cells of that size in the refined block
+  // (default: around the bodies), growing by `growth` per cell away from it up to
+  // max_spacing_ratio times the spacing.
+  std::vector<double> refine_box;  // lo_x, lo_y, hi_x, hi_y
+  double growth = 1.05, max_spacing_ratio = 4.0;
+  double force_box_margin = 0.5;     // the momentum-balance box, in diameters beyond the body
+  std::string petsc, petsc_viscous;  // PETSc options of the pressure and viscous solves
   static Settings from(const Options& options);
 };
 

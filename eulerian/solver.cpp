@@ -11,6 +11,7 @@
 #include "core/scales.h"
 #include "eulerian/diagnostics.h"
 #include "eulerian/fields.h"
+#include "eulerian/forces.h"
 #include "eulerian/settings.h"
 #include "eulerian/stepper.h"
 
@@ -18,12 +19,45 @@ namespace parallax::eulerian {
 
 namespace {
 
+// Above this Courant number the Adams–Bashforth 2 convection is not held by viscous damping.
+constexpr double max_courant = 1.0;
+
 Options scene_options(const Scene& scene) {
   if (const SolverBlock* block = scene.solver("eulerian")) return block->options;
   return default_options(option_schema());
 }
 
+// With bodies and a level's spacing h: cells of size h in the refined block, growing away from it
+// (core/grid.h), the counts multiples of 16 for the multigrid.
+CartesianGrid body_grid(const Scene& scene, double h, const Settings& s) {
+  const Domain& d = scene.domain;
+  std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+  if (!s.refine_box.empty()) {
+    for (int a = 0; a < d.dim; ++a) lo[a] = s.refine_box[a], hi[a] = s.refine_box[d.dim + a];
+  } else {
+    // Two radii upstream, six downstream; across, symmetric about the body (a grid symmetric
+    // about it keeps the discrete body symmetric, which a small lift needs) as far as the
+    // nearer side of the box, up to four diameters.
+    for (const Body& b : scene.bodies) {
+      for (int a = 0; a < d.dim; ++a) {
+        const double room = std::min(b.center[a] - d.lo[a], d.hi[a] - b.center[a]);
+        const double below = a == 0 ? 2.0 * b.radius : std::min(room, 8.0 * b.radius);
+        const double above = a == 0 ? 6.0 * b.radius : below;
+        lo[a] = std::min(lo[a], b.center[a] - below);
+        hi[a] = std::max(hi[a], b.center[a] + above);
+      }
+    }
+  }
+  std::array<std::vector<double>, 3> faces;
+  for (int a = 0; a < d.dim; ++a) {
+    faces[a] =
+        graded_faces(d.lo[a], d.hi[a], lo[a], hi[a], h, s.growth, s.max_spacing_ratio * h, 16);
+  }
+  return CartesianGrid::from_faces(d.dim, std::move(faces));
+}
+
 CartesianGrid make_grid(const Scene& scene, const Resolution& level, const Settings& s) {
+  if (!scene.bodies.empty() && level.spacing) return body_grid(scene, *level.spacing, s);
   std::array<double, 3> beta{0.0, 0.0, 0.0};
   for (std::size_t a = 0; a < s.stretch.size() && a < 3; ++a) beta[a] = s.stretch[a];
   return CartesianGrid::stretched(scene.domain.dim, scene.domain.lo, scene.domain.hi,
@@ -48,8 +82,17 @@ class EulerianSolver : public Solver {
     if (scene.domain.has(BoundaryKind::free_surface)) {
       return Support::no("a free surface needs the volume-of-fluid layer, not built yet");
     }
-    if (!scene.bodies.empty()) return Support::no("immersed bodies are not built yet");
     const Settings s = Settings::from(scene_options(scene));
+    if (!scene.bodies.empty()) {
+      if (!scene.fluid.viscous()) {
+        return Support::no("a body's no-slip wall needs a viscous fluid ('fluid.viscosity')");
+      }
+      if (scene.domain.dim != 2) return Support::no("immersed bodies are built in 2D only");
+      if (s.refine_box.size() != 0 && s.refine_box.size() != 2u * scene.domain.dim) {
+        return Support::no(fmt::format("'refine_box' takes {} numbers (lower corner, upper corner)",
+                                       2 * scene.domain.dim));
+      }
+    }
     for (std::size_t a = 0; a < s.stretch.size(); ++a) {
       if (s.stretch[a] != 0.0 && a < 3 && static_cast<int>(a) < scene.domain.dim &&
           scene.domain.periodic(static_cast<int>(a))) {
@@ -87,6 +130,15 @@ class EulerianSolver : public Solver {
       t.push_back(
           {"gravity", fmt::format("g = {} m/s^2", vector_text(*scene.gravity, scene.domain.dim))});
     }
+    if (!scene.bodies.empty()) {
+      t.push_back({"immersed bodies",
+                   fmt::format("{} fixed circle(s), sharp no-slip walls on the grid lines; forces "
+                               "on {} by surface integral and momentum balance",
+                               scene.bodies.size(),
+                               scene.monitor.forces.empty()
+                                   ? std::string("none")
+                                   : fmt::format("{}", fmt::join(scene.monitor.forces, ", ")))});
+    }
     if (scene.body_force) {
       t.push_back({"body force",
                    fmt::format("a = {} m/s^2", vector_text(*scene.body_force, scene.domain.dim))});
@@ -113,6 +165,13 @@ class EulerianSolver : public Solver {
     if (!s.ok)
       throw InputError(
           fmt::format("{}: the eulerian solver cannot run it: {}", scene.file, s.reason));
+    const double cfl = level.cfl.value_or(scene.time.cfl);
+    if (cfl > max_courant) {
+      throw InputError(fmt::format(
+          "{}: {} = {:g} is above {:g}, the largest Courant number at which the eulerian "
+          "solver's Adams–Bashforth convection stays stable (eulerian/solver.h)",
+          scene.file, level.cfl ? "the level's 'cfl'" : "'time.cfl'", cfl, max_courant));
+    }
     stepper_.reset();
     bc_.reset();
     layout_.reset();
@@ -129,6 +188,15 @@ class EulerianSolver : public Solver {
     stepper_ = std::make_unique<Stepper>(scene, *layout_, *bc_, settings_);
     stepper_->initialise();
     exact_ = has_exact_error(scene) ? make_exact_flow(scene) : nullptr;
+    forces_.clear();
+    series_.clear();
+    for (const std::string& name : scene.monitor.forces) {
+      for (const Body& b : scene.bodies) {
+        if (b.name == name) forces_.emplace_back(scene, *layout_, b, settings_.force_box_margin);
+      }
+    }
+    series_.resize(forces_.size());
+    measure_forces();
   }
 
   double time() const override { return stepper_->time(); }
@@ -137,7 +205,10 @@ class EulerianSolver : public Solver {
     return level_.cfl.value_or(scene_->time.cfl) / stepper_->advective_rate();
   }
 
-  void advance(double dt) override { stepper_->advance(dt); }
+  void advance(double dt) override {
+    stepper_->advance(dt);
+    measure_forces();
+  }
 
   Diagnostics diagnostics() const override {
     const StepStatistics& st = stepper_->statistics();
@@ -147,6 +218,15 @@ class EulerianSolver : public Solver {
                 {"poisson_iterations", st.poisson_iterations},
                 {"max_velocity", stepper_->max_velocity()}};
     if (stepper_->viscous()) d.values.push_back({"viscous_iterations", st.viscous_iterations});
+    for (std::size_t b = 0; b < forces_.size(); ++b) {
+      const ForceRecord& r = series_[b].back();
+      const std::string& name = forces_[b].body().name;
+      d.values.push_back({"drag_" + name, r.drag});
+      d.values.push_back({"lift_" + name, r.lift});
+      d.values.push_back({"drag_surface_" + name, r.drag_surface});
+      d.values.push_back({"lift_surface_" + name, r.lift_surface});
+      d.values.push_back({"pressure_difference_" + name, r.pressure_difference});
+    }
     return d;
   }
 
@@ -185,6 +265,7 @@ class EulerianSolver : public Solver {
     if (const auto* wave = dynamic_cast<const Gerstner*>(exact_.get())) {
       m["mean_current_error"] = mean_current_error(*layout_, stepper_->velocity_local(), *wave, t);
     }
+    if (!forces_.empty()) add_force_metrics(m);
     return m;
   }
 
@@ -193,10 +274,120 @@ class EulerianSolver : public Solver {
                  scene_->fluid.density);
   }
 
-  void save(Checkpoint& c) const override { stepper_->save(c); }
-  void load(const Checkpoint& c) override { stepper_->load(c); }
+  void save(Checkpoint& c) const override {
+    stepper_->save(c);
+    for (std::size_t b = 0; b < forces_.size(); ++b) {
+      const std::string prefix = "eulerian/forces_" + forces_[b].body().name;
+      forces_[b].save(c, prefix);
+      std::vector<double> flat;
+      for (const ForceRecord& r : series_[b]) {
+        flat.insert(flat.end(),
+                    {r.t, r.drag, r.lift, r.drag_surface, r.lift_surface, r.pressure_difference});
+      }
+      c.write(prefix + "/series", std::span<const double>(flat));
+    }
+  }
+
+  void load(const Checkpoint& c) override {
+    stepper_->load(c);
+    for (std::size_t b = 0; b < forces_.size(); ++b) {
+      const std::string prefix = "eulerian/forces_" + forces_[b].body().name;
+      forces_[b].load(c, prefix);
+      const std::vector<double> flat = c.array(prefix + "/series");
+      series_[b].clear();
+      for (std::size_t k = 0; k + 5 < flat.size(); k += 6) {
+        series_[b].push_back(
+            {flat[k], flat[k + 1], flat[k + 2], flat[k + 3], flat[k + 4], flat[k + 5]});
+      }
+    }
+    for (BodyForces& f : forces_) {
+      f.refresh(stepper_->velocity(), stepper_->pressure(), stepper_->pressure_increment());
+    }
+  }
 
  private:
+  ForceRecord measure_body(std::size_t b) {
+    return forces_[b].measure(stepper_->velocity(), stepper_->pressure(),
+                              stepper_->pressure_increment(), stepper_->time());
+  }
+
+  void measure_forces() {
+    for (std::size_t b = 0; b < forces_.size(); ++b) series_[b].push_back(measure_body(b));
+  }
+
+  // The first measured body's coefficients: final values, maxima over t >= statistics_from,
+  // the Strouhal number of its lift, the recirculation length of a steady wake.
+  void add_force_metrics(Metrics& m) const {
+    const std::vector<ForceRecord>& s = series_.front();
+    const ForceRecord& last = s.back();
+    m["drag_coefficient"] = last.drag;
+    m["lift_coefficient"] = last.lift;
+    m["drag_coefficient_surface"] = last.drag_surface;
+    m["lift_coefficient_surface"] = last.lift_surface;
+    m["force_balance_difference"] = std::abs(last.drag_surface - last.drag) / std::abs(last.drag);
+    m["pressure_difference"] = last.pressure_difference;
+    // How steady: the largest change of the drag over the last tenth of the run.
+    double change = 0.0;
+    for (const ForceRecord& r : s) {
+      if (r.t >= 0.9 * last.t) change = std::max(change, std::abs(r.drag - last.drag));
+    }
+    m["drag_coefficient_change"] = change / std::abs(last.drag);
+    const double from = scene_->monitor.statistics_from;
+    bool modulated = false;
+    for (const Boundary& b : scene_->domain.sides) modulated |= b.sine_half_period > 0.0;
+    // A steady wake: the lift varies by less than 1e-3 over the last quarter of the run.
+    double lo = INFINITY, hi = -INFINITY;
+    for (const ForceRecord& r : s) {
+      if (r.t >= 0.75 * last.t) lo = std::min(lo, r.lift), hi = std::max(hi, r.lift);
+    }
+    const bool steady = hi - lo < 1e-3;
+    if (from > 0.0 || modulated) {
+      const double dmax = max_of(s, from, &ForceRecord::drag);
+      if (std::isfinite(dmax)) {
+        m["drag_coefficient_max"] = dmax;
+        m["lift_coefficient_max"] = max_of(s, from, &ForceRecord::lift);
+        m["drag_coefficient_surface_max"] = max_of(s, from, &ForceRecord::drag_surface);
+        m["lift_coefficient_surface_max"] = max_of(s, from, &ForceRecord::lift_surface);
+      }
+      const double strouhal = strouhal_number(s, from);
+      if (!modulated && !steady && std::isfinite(strouhal)) m["strouhal_number"] = strouhal;
+    }
+    if (steady) {
+      const double l = forces_.front().recirculation_length();
+      if (std::isfinite(l)) m["recirculation_length"] = l;
+    }
+  }
+
+  static double max_of(const std::vector<ForceRecord>& s, double from, double ForceRecord::*field) {
+    double v = -INFINITY;
+    for (const ForceRecord& r : s) {
+      if (r.t >= from) v = std::max(v, r.*field);
+    }
+    return v;
+  }
+
+  // f L / U from the upward crossings of the lift through its mean over t >= from; NaN with
+  // fewer than three crossings (a steady wake).
+  double strouhal_number(const std::vector<ForceRecord>& s, double from) const {
+    double mean = 0.0;
+    long n = 0;
+    for (const ForceRecord& r : s) {
+      if (r.t >= from) mean += r.lift, ++n;
+    }
+    if (n < 3) return NAN;
+    mean /= n;
+    std::vector<double> crossings;
+    for (std::size_t k = 1; k < s.size(); ++k) {
+      if (s[k - 1].t < from) continue;
+      const double a = s[k - 1].lift - mean, b = s[k].lift - mean;
+      if (a < 0.0 && b >= 0.0)
+        crossings.push_back(s[k - 1].t + (s[k].t - s[k - 1].t) * a / (a - b));
+    }
+    if (crossings.size() < 3) return NAN;
+    const double f = (crossings.size() - 1) / (crossings.back() - crossings.front());
+    return f * coefficient_length(*scene_) / coefficient_velocity(*scene_);
+  }
+
   const Scene* scene_ = nullptr;
   Resolution level_;
   Settings settings_;
@@ -205,6 +396,8 @@ class EulerianSolver : public Solver {
   std::unique_ptr<BoundaryConditions> bc_;
   std::unique_ptr<Stepper> stepper_;
   std::unique_ptr<ExactFlow> exact_;
+  std::vector<BodyForces> forces_;                // the bodies of monitor.forces
+  std::vector<std::vector<ForceRecord>> series_;  // one record per step, per body
 };
 
 }  // namespace

@@ -16,13 +16,20 @@
 // instead of three, the cost that dominates a projection step, for the same second order in
 // velocity (RK3/CN is second order too, limited by CN); the viscous term is implicit, so the step
 // is bounded by advection alone, dt <= CFL / max(sum_a |u_a| / h_a). AB2's weak growth on the
-// imaginary axis, |G| ~ 1 + (lambda dt)^4 / 4, is negligible at the Courant numbers used (0.5).
+// imaginary axis, |G| ~ 1 + (lambda dt)^4 / 4, is negligible at the Courant numbers used (0.5)
+// and is held by the viscous damping up to CFL 1; above, it is not (at CFL 1.5 the DFG 2D-2
+// cylinder sheds at 2.3 times its Strouhal number without blowing up): a scene asking for more
+// than CFL 1 is refused.
 //
 // Pressure: M phi = -V D u* / dt, M = -V D G, solved to an absolute tolerance that bounds the RMS
 // divergence after projection, h |D u| / U, by `divergence_tolerance` (default 1e-12): CG with
 // geometric multigrid on the DMDA hierarchy (default, multigrid.h) or hypre BoomerAMG, set up once,
 // previous increment as the initial guess, constant null space where no boundary fixes p; FFTW for
 // boxes periodic in every direction (poisson.h).
+//
+// Bodies (fixed circles): a sharp immersed boundary, no-slip where the wall crosses the grid lines
+// (immersed.h), on a grid graded toward the body; forces by a momentum balance and by the surface
+// integral, the DFG probes (forces.h).
 //
 // References: Harlow & Welch 1965, Phys. Fluids 8:2182; Kim & Moin 1985, J. Comput. Phys. 59:308;
 // Brown, Cortez & Minion 2001, J. Comput. Phys. 168:464; Verstappen & Veldman 2003, J. Comput.

@@ -34,8 +34,10 @@ Stepper::Stepper(const Scene& scene, const Layout& layout, const BoundaryConditi
       force_(uniform_force(scene)),
       poisson_(make_poisson(layout, bc, settings.poisson)),
       velocity_scale_(velocity_scale(scene)) {
+  if (!scene.bodies.empty()) immersed_.emplace(scene.bodies, layout);
   if (scene.fluid.viscous()) {
-    viscous_.emplace(layout, bc, *scene.fluid.viscosity, settings.viscous_tolerance);
+    viscous_.emplace(layout, bc, *scene.fluid.viscosity, settings.viscous_tolerance,
+                     immersed_ ? &*immersed_ : nullptr);
   }
   PX_PETSC(DMCreateGlobalVector(layout.face_dm(), u_.out()));
   PX_PETSC(DMCreateLocalVector(layout.face_dm(), u_local_.out()));
@@ -133,6 +135,12 @@ void Stepper::explicit_tendency(double dt) {
 }
 
 void Stepper::predict_velocity(double dt) {
+  if (immersed_) {
+    // The solid faces return to the body's velocity (zero): the increment is -u^n there.
+    ReadArray u(u_);
+    WriteArray r(tendency_);
+    for (long e : immersed_->solid_entries()) r[e] = -u[e];
+  }
   if (viscous_) stats_.viscous_iterations = viscous_->solve(tendency_, dt);
   PX_PETSC(VecAXPY(u_, 1.0, tendency_));
   refresh(t_ + dt);

@@ -19,6 +19,7 @@
 #include "eulerian/advection.h"
 #include "eulerian/boundary.h"
 #include "eulerian/guess.h"
+#include "eulerian/immersed.h"
 #include "eulerian/layout.h"
 #include "eulerian/poisson.h"
 #include "eulerian/settings.h"
@@ -54,6 +55,8 @@ class Stepper {
   double advective_rate() const { return rate_; }
   const PoissonSolver& poisson() const { return *poisson_; }
   const Viscous* viscous() const { return viscous_ ? &*viscous_ : nullptr; }
+  const ImmersedBoundary* immersed() const { return immersed_ ? &*immersed_ : nullptr; }
+  PetscVec pressure_increment() const { return phi_; }
   double last_dt() const { return last_dt_; }
   double max_velocity() const { return u_max_; }
 
@@ -76,6 +79,7 @@ class Stepper {
   const BoundaryConditions& bc_;
   Settings settings_;
   Advection advection_;
+  std::optional<ImmersedBoundary> immersed_;  // when the scene has bodies
   std::optional<Viscous> viscous_;
   std::optional<Vec> force_;  // g + body force, when the scene has either
   std::unique_ptr<PoissonSolver> poisson_;

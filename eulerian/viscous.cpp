@@ -49,8 +49,9 @@ void stencil(const Layout& layout, const BoundaryConditions& bc, int d, const in
 
 }  // namespace
 
-Viscous::Viscous(const Layout& layout, const BoundaryConditions& bc, double nu, double rtol)
-    : layout_(layout), bc_(bc), metrics_(layout), nu_(nu), rtol_(rtol) {
+Viscous::Viscous(const Layout& layout, const BoundaryConditions& bc, double nu, double rtol,
+                 const ImmersedBoundary* immersed)
+    : layout_(layout), bc_(bc), immersed_(immersed), metrics_(layout), nu_(nu), rtol_(rtol) {
   DM dm = layout.face_dm();
   PX_PETSC(DMCreateGlobalVector(dm, volume_.out()));
   rhs_ = duplicate(volume_);
@@ -87,6 +88,10 @@ Viscous::Viscous(const Layout& layout, const BoundaryConditions& bc, double nu, 
           i >= m.lo[0] && i < m.hi[0] && j >= m.lo[1] && j < m.hi[1] && k >= m.lo[2] && k < m.hi[2];
       if (!inside) passive_.push_back(at.at(i, j, k) * layout.dim() + d);
     });
+  }
+  if (immersed_) {
+    const auto& solid = immersed_->solid_entries();
+    passive_.insert(passive_.end(), solid.begin(), solid.end());
   }
   PetscInt n = 0;
   PX_PETSC(VecGetLocalSize(volume_, &n));
@@ -153,6 +158,7 @@ void laplacian(const Layout& layout, const StaggeredMetrics& metrics, int d, con
 
 void Viscous::add_laplacian(const double* u, double scale, double* out) const {
   apply_laplacian(u, scale * nu_, nullptr, out, false);
+  if (immersed_) immersed_->correct_laplacian(u, scale * nu_, nullptr, out);
 }
 
 void Viscous::apply_laplacian(const double* u, double scale, const double* weight, double* out,
@@ -182,6 +188,7 @@ void Viscous::stiffness_diagonal() {
       k[at.at(i, j, kk) * dim + d] = diagonal;
     });
   }
+  if (immersed_) immersed_->add_stiffness_diagonal(nu_, k.data());
 }
 
 // y = (V + a K) x = V x - a nu V L0 x, matrix-free: x with homogeneous boundary ghosts.
@@ -197,8 +204,9 @@ PetscErrorCode Viscous::multiply(Mat m, PetscVec x, PetscVec y) {
   PetscCall(VecGetArray(y, &out));
   PetscCall(VecGetArrayRead(self->volume_, &v));
   PetscCall(VecGetArrayRead(x, &xa));
-  for (long p : self->passive_) out[p] = v[p] * xa[p];  // rows outside the momentum equation
   self->apply_laplacian(w, -self->a_ * self->nu_, v, out, true);
+  if (self->immersed_) self->immersed_->correct_laplacian(w, -self->a_ * self->nu_, v, out);
+  for (long p : self->passive_) out[p] = v[p] * xa[p];  // rows outside the momentum equation
   PetscCall(VecRestoreArrayRead(x, &xa));
   PetscCall(VecRestoreArrayRead(self->volume_, &v));
   PetscCall(VecRestoreArray(y, &out));

@@ -18,6 +18,7 @@
 #include "core/checkpoint.h"
 #include "eulerian/boundary.h"
 #include "eulerian/guess.h"
+#include "eulerian/immersed.h"
 #include "eulerian/layout.h"
 #include "eulerian/metrics.h"
 
@@ -25,7 +26,10 @@ namespace parallax::eulerian {
 
 class Viscous {
  public:
-  Viscous(const Layout& layout, const BoundaryConditions& bc, double nu, double rtol);
+  // `immersed`, when the scene has bodies, replaces the solid neighbours by the wall and holds the
+  // solid faces (the increment there is the right-hand side, unchanged).
+  Viscous(const Layout& layout, const BoundaryConditions& bc, double nu, double rtol,
+          const ImmersedBoundary* immersed = nullptr);
   double viscosity() const { return nu_; }
   // out += scale * L u on the momentum faces (u ghosted, its boundary values filled).
   void add_laplacian(const double* u_local, double scale, double* out) const;
@@ -45,6 +49,7 @@ class Viscous {
   static PetscErrorCode diagonal(Mat m, PetscVec d);
   const Layout& layout_;
   const BoundaryConditions& bc_;
+  const ImmersedBoundary* immersed_;
   StaggeredMetrics metrics_;
   double nu_, rtol_;
   double a_ = -1.0;   // dt / 2 of the current H

@@ -20,6 +20,20 @@ endfunction()
 parallax_test_program(test_core core)
 parallax_test_program(test_validation validation parallax_validation)
 parallax_test_program(test_eulerian eulerian parallax_eulerian parallax_validation)
+# The DFG cylinder scenes: their own program, in two CTest entries (the steady scene's three
+# levels, and the rest), so that CTest runs them beside each other and the others.
+file(GLOB body_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/eulerian_bodies/*.cpp)
+if(body_sources)
+  add_executable(test_eulerian_bodies ${body_sources})
+  target_link_libraries(test_eulerian_bodies PRIVATE parallax_test_main parallax_eulerian
+                        parallax_validation)
+  add_dependencies(test_eulerian_bodies parallax)
+  add_test(NAME test_eulerian_bodies.steady COMMAND test_eulerian_bodies --gtest_color=no
+           --gtest_filter=*Dfg2d1* WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  add_test(NAME test_eulerian_bodies.rest COMMAND test_eulerian_bodies --gtest_color=no
+           --gtest_filter=-*Dfg2d1* WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(test_eulerian_bodies.steady test_eulerian_bodies.rest PROPERTIES TIMEOUT 1800)
+endif()
 parallax_test_program(test_lagrangian lagrangian parallax_lagrangian parallax_validation)
 parallax_test_program(test_sph sph parallax_sph parallax_validation)
 parallax_test_program(test_app app parallax_validation)

@@ -84,7 +84,14 @@ CheckOutcome judge_bound(const Check& c, const std::string& solver,
   CheckOutcome o;
   o.check = c, o.solver = solver;
   bool all = true;
-  double worst = c.below ? -INFINITY : INFINITY;
+  // How far a value lies on the wrong side of the bounds (a band takes the nearer edge's side).
+  auto excess = [&](double v) {
+    double e = -INFINITY;
+    if (c.below) e = std::max(e, v - *c.below);
+    if (c.above) e = std::max(e, *c.above - v);
+    return e;
+  };
+  double worst = NAN;
   int worst_level = -1, used = 0;
   for (int level : c.levels) {
     all = all &&
@@ -101,8 +108,11 @@ CheckOutcome judge_bound(const Check& c, const std::string& solver,
     if (it == r.summary.metrics.end()) continue;
     ++used;
     const double v = it->second;
-    const bool worse = std::isnan(v) || (c.below ? v > worst : v < worst);
-    if (worse) worst = v, worst_level = r.level;
+    // The first value, then any worse one; a NaN is the worst and stays.
+    const bool first = worst_level < 0;
+    if (first || (!std::isnan(worst) && (std::isnan(v) || excess(v) > excess(worst)))) {
+      worst = v, worst_level = r.level;
+    }
   }
   o.applicable = used > 0 && all;
   if (!o.applicable) {
@@ -112,8 +122,11 @@ CheckOutcome judge_bound(const Check& c, const std::string& solver,
   o.value = worst;
   o.passed =
       std::isfinite(worst) && (!c.below || worst <= *c.below) && (!c.above || worst >= *c.above);
-  o.detail = fmt::format("{} = {:.4g} {} {:.4g} (worst: level {})", c.metric, worst,
-                         c.below ? "<=" : ">=", c.below ? *c.below : *c.above, worst_level);
+  const std::string bound = c.below && c.above
+                                ? fmt::format("in [{:.6g}, {:.6g}]", *c.above, *c.below)
+                            : c.below ? fmt::format("<= {:.4g}", *c.below)
+                                      : fmt::format(">= {:.4g}", *c.above);
+  o.detail = fmt::format("{} = {:.6g} {} (worst: level {})", c.metric, worst, bound, worst_level);
   return o;
 }
 

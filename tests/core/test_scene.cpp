@@ -313,6 +313,18 @@ std::vector<Malformed> malformed_cases() {
        {"solvers.eulerian.levels.7.cells=[4, 4]"},
        "index 7 is past the end of a list of 2"},
       {"override into a value", c, {"time.end.x=1"}, "'time.end' is a value, not a map"},
+      {"statistics after the end",
+       c,
+       {"monitor.statistics_from=2"},
+       "'monitor.statistics_from' (2 s) must come before the end of the run (1 s)"},
+      {"negative reference velocity",
+       c + "reference: {velocity: -1.0}\n",
+       {},
+       "'reference.velocity' must be positive, not -1.0"},
+      {"negative sine half period",
+       replace(c, "  left: wall", "  left: {inflow: {velocity: 1.0, sine_half_period: -8}}"),
+       {},
+       "must be positive, not -8"},
   };
 }
 

@@ -65,6 +65,7 @@ TEST(EulerianMpi, TwoRanksGiveTheMetricsOfOne) {
                       "fft");
   expect_same_metrics("cavity-re100", "--level 0 --set time.end=2", "mg");
   expect_same_metrics("gerstner-window", "--level 1", "mg");
+  expect_same_metrics("cylinder-dfg-2d1", "--level 0 --set time.end=1", "mg");
 }
 
 }  // namespace

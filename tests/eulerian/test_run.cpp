@@ -61,6 +61,9 @@ TEST(EulerianRun, RestartEqualsAnUninterruptedRun) {
   expect_restart_equals_straight_run("taylor-green-2d", {}, 0, 57);
   expect_restart_equals_straight_run("cavity-re100", {"time.end=1"}, 0, 101);
   expect_restart_equals_straight_run("gerstner-window", {}, 0, 20);
+  // Forces: the momentum-balance history and the force series come back from the checkpoint.
+  expect_restart_equals_straight_run("cylinder-dfg-2d2",
+                                     {"time.end=0.3", "monitor.statistics_from=0.1"}, 0, 150);
 }
 
 TEST(EulerianRun, FailingPoissonSolveStopsWithPetscsReason) {

@@ -18,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 COLOURS = {"exact": "black", "eulerian": "tab:blue", "lagrangian": "tab:green", "sph": "tab:red"}
 SERIES = ["kinetic_energy", "front_position"]
-SERIES_PREFIXES = ["gauge_", "probe_"]
+SERIES_PREFIXES = ["drag_", "lift_", "gauge_", "probe_"]
 
 
 def number(text):

@@ -1,0 +1,45 @@
+name: cylinder-dfg-2d3
+about: Schäfer & Turek (1996) benchmark 2D-3, flow past a cylinder with the inflow rising and falling as sin(pi t / 8) over t in [0, 8] (Re from 0 to 100 and back); maximum drag and lift
+fluid: {density: 1.0, viscosity: 1.0e-3}
+domain:
+  box: [[0.0, 0.0], [2.2, 0.41]]
+  left: {inflow: {profile: parabolic, velocity: 1.5, sine_half_period: 8.0}}
+  right: outflow
+  bottom: wall
+  top: wall
+bodies: [{name: cylinder, circle: {center: [0.2, 0.2], radius: 0.05}}]
+time: {end: 8.0, cfl: 0.5}
+output: {interval: 1.0}
+monitor: {forces: [cylinder]}
+reference:
+  source: John (2004), Int. J. Numer. Meth. Fluids 44:777-788 (drag maximum at t = 3.93625, lift maximum at t = 5.693125)
+  velocity: 1.0
+  length: 0.1
+  values: {drag_coefficient_max: 2.950921575, lift_coefficient_max: 0.47795, pressure_difference: -0.1116}
+solvers:
+  eulerian:
+    levels: [{spacing: 0.00625}, {spacing: 0.003125}, {spacing: 0.0015625}]
+    quick_levels: 1
+checks:
+  - metric: drag_coefficient_max
+    solver: eulerian
+    levels: [1]
+    above: 2.92141235925
+    below: 2.98043079075
+    about: maximum drag coefficient over t in [0, 8] within 1% of 2.950921575 (John 2004)
+  - metric: lift_coefficient_max
+    solver: eulerian
+    levels: [1]
+    above: 0.4636115
+    below: 0.4922885
+    about: maximum lift coefficient within 3% of 0.47795 (John 2004)
+  - metric: pressure_difference
+    solver: eulerian
+    levels: [1]
+    above: -0.113832
+    below: -0.109368
+    about: pressure difference p(0.15, 0.2) - p(0.25, 0.2) at t = 8 within 2% of -0.1116 (John 2004)
+  - metric: divergence_max
+    solver: eulerian
+    below: 1.0e-10
+    about: the divergence after every projection, max h |div u| / |u|max
