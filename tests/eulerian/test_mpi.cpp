@@ -49,9 +49,11 @@ void expect_same_metrics(const std::string& scene, const std::string& args,
     ASSERT_TRUE(two.metrics.count(name)) << name;
     const double b = two.metrics.at(name);
     if (name == "divergence_max") {
-      // A round-off-level number (the solve's residual, ~1e-11): bounded on both, close.
+      // The largest residual of the Poisson solves at their stopping point (~1e-11): another
+      // decomposition sums in another order, so CG stops at another residual under the same
+      // bound (the cylinder: 1.04715e-11 and 1.04739e-11). Bounded on both, and close.
       EXPECT_LE(std::max(a, b), 1e-10);
-      EXPECT_NEAR(a, b, std::max(1e-4 * std::max(a, b), 1e-15)) << scene;
+      EXPECT_NEAR(a, b, std::max(1e-2 * std::max(a, b), 1e-15)) << scene;
       continue;
     }
     EXPECT_NEAR(a, b, 1e-8 * std::max(std::abs(a), std::abs(b))) << scene << ": " << name;

@@ -33,7 +33,7 @@ checks:
     above: 0.99
     below: 1.01
     about: maximum lift coefficient inside the band [0.99, 1.01] (D/32)
-    open: "issue 7: 0.957 at D/16, 0.972 at D/32 (rising towards the band)"
+    open: "issue 7: 0.957, 0.972, 0.980 at D/16, D/32, D/64 (first order towards about 0.987)"
   - metric: strouhal_number
     solver: eulerian
     above: 0.295
