@@ -1,11 +1,7 @@
 #include "eulerian/immersed.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
-
-#include "core/parallel.h"
 
 namespace parallax::eulerian {
 
@@ -32,13 +28,12 @@ double crossing_fraction(const Vec& p, const Vec& q, const Body& body) {
   return std::clamp(s, 0.0, 1.0);
 }
 
-ImmersedBoundary::ImmersedBoundary(const std::vector<Body>& bodies, const Layout& layout)
-    : bodies_(bodies) {
+ImmersedBoundary::ImmersedBoundary(const std::vector<Body>& bodies, const Layout& layout) {
   const int dim = layout.dim();
   const StaggeredMetrics metrics(layout);
   const Strides owned(layout.owned_faces()), ghost(layout.ghost_faces());
   auto body_at = [&](const Vec& x) -> const Body* {
-    for (const Body& b : bodies_) {
+    for (const Body& b : bodies) {
       if (inside(x, b)) return &b;
     }
     return nullptr;
@@ -67,19 +62,11 @@ ImmersedBoundary::ImmersedBoundary(const std::vector<Body>& bodies, const Layout
           l.coefficient = dir > 0 ? m.up()[idx[a]] : m.down()[idx[a]];
           l.theta = std::max(crossing_fraction(x, y, *b), theta_floor);
           l.volume = layout.face_volume(d, i, j, k);
-          min_theta_ = std::min(min_theta_, l.theta);
           links_.push_back(l);
         }
       }
     });
   }
-  min_theta_ = -max_all(-min_theta_);
-  solid_total_ = static_cast<long>(sum_all(static_cast<double>(solid_.size())));
-  links_total_ = static_cast<long>(sum_all(static_cast<double>(links_.size())));
-}
-
-bool ImmersedBoundary::solid(const Vec& x) const {
-  return std::any_of(bodies_.begin(), bodies_.end(), [&](const Body& b) { return inside(x, b); });
 }
 
 void ImmersedBoundary::correct_laplacian(const double* u, double scale, const double* weight,
@@ -95,13 +82,6 @@ void ImmersedBoundary::add_stiffness_diagonal(double nu, double* diagonal) const
   for (const Link& l : links_)
     diagonal[l.owned] += nu * l.volume * l.coefficient * (1.0 / l.theta - 1.0);
   for (long s : solid_) diagonal[s] = 0.0;
-}
-
-std::string ImmersedBoundary::describe() const {
-  return fmt::format(
-      "sharp immersed boundary: {} bodies, {} solid velocity points held at rest, {} wall links "
-      "(smallest wall fraction {:.3g})",
-      bodies_.size(), solid_total_, links_total_, min_theta_);
 }
 
 }  // namespace parallax::eulerian

@@ -15,7 +15,6 @@
 // The pressure Poisson problem is solved over the whole box as without a body (Fadlun, Verzicco,
 // Orlandi & Mohd-Yusof 2000, J. Comput. Phys. 161:35); with zero velocity on the solid faces,
 // D u = 0 makes the body impermeable. Convection reads the solid faces' (zero) velocities.
-#include <string>
 #include <vector>
 
 #include "core/scene.h"
@@ -28,8 +27,6 @@ class ImmersedBoundary {
  public:
   ImmersedBoundary(const std::vector<Body>& bodies, const Layout& layout);
 
-  // Whether the point lies inside a body.
-  bool solid(const Vec& x) const;
   // Owned flat entries (owned face index * dim + d) of the solid faces the momentum equation
   // would otherwise advance.
   const std::vector<long>& solid_entries() const { return solid_; }
@@ -40,9 +37,6 @@ class ImmersedBoundary {
                          double* out) const;
   // diag(-V L_cut) - diag(-V L) at every owned entry (added to the viscous diagonal), per unit nu.
   void add_stiffness_diagonal(double nu, double* diagonal) const;
-  long cut_links() const { return static_cast<long>(links_.size()); }  // this rank's
-  double min_theta() const { return min_theta_; }
-  std::string describe() const;
 
  private:
   struct Link {
@@ -51,11 +45,8 @@ class ImmersedBoundary {
     double theta;                 // P -> wall over P -> N
     double volume;                // V_P
   };
-  std::vector<Body> bodies_;
   std::vector<long> solid_;
   std::vector<Link> links_;
-  double min_theta_ = 1.0;
-  long solid_total_ = 0, links_total_ = 0;
 };
 
 // Where the segment from p (outside) to q (inside the circle or sphere) crosses its boundary, as
