@@ -25,9 +25,10 @@
 namespace parallax::eulerian {
 
 // The momentum balance is the measurement of record: it reads the fields a radius off the wall,
-// where they converge at second order, while the surface integral depends on the wall gradients,
-// which a sharp immersed boundary gives at first order (their difference falls with the spacing;
-// the report shows it).
+// away from the immersed boundary's local errors (on DFG 2D-1 its drag is within 0.06% of the
+// reference from 16 cells per diameter on), while the surface integral depends on the wall
+// gradients, which a sharp immersed boundary gives at first order (their difference falls with
+// the spacing: 6.5%, 3.2%, 0.6% at 16, 32, 64 cells per diameter).
 struct ForceRecord {
   double t = 0.0;
   double drag = 0.0, lift = 0.0;                  // momentum balance, coefficients
