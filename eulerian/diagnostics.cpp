@@ -87,19 +87,6 @@ double mean_current_error(const Layout& layout, PetscVec u_local, const Gerstner
   return worst / scale;
 }
 
-namespace {
-
-int bisect(const Axis& ax, double x) {
-  int lo = 0, hi = ax.n();  // faces lo .. hi bracket x
-  while (hi - lo > 1) {
-    const int mid = (lo + hi) / 2;
-    (ax.face(mid) <= x ? lo : hi) = mid;
-  }
-  return std::clamp(lo, 0, ax.n() - 1);
-}
-
-}  // namespace
-
 void sample_velocity(const Layout& layout, PetscVec u_local, std::span<const Vec> points,
                      std::span<Vec> out) {
   const int dim = layout.dim();
@@ -122,7 +109,7 @@ void sample_velocity(const Layout& layout, PetscVec u_local, std::span<const Vec
         const double len = ax.hi() - ax.lo();
         x[a] = ax.lo() + std::fmod(std::fmod(x[a] - ax.lo(), len) + len, len);
       }
-      cell[a] = bisect(ax, x[a]);
+      cell[a] = ax.cell(x[a]);
       if (cell[a] < owned.lo[a] || cell[a] >= owned.hi[a]) inside = false;
     }
     if (!inside) continue;

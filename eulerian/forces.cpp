@@ -46,15 +46,6 @@ int cubic(const std::vector<double>& X, double x, double w[4], double dw[4]) {
 const double gauss_x[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
 const double gauss_w[3] = {0.5555555555555556, 0.8888888888888888, 0.5555555555555556};
 
-int cell_of(const Axis& ax, double x) {
-  int lo = 0, hi = ax.n();
-  while (hi - lo > 1) {
-    const int mid = (lo + hi) / 2;
-    (ax.face(mid) <= x ? lo : hi) = mid;
-  }
-  return lo;
-}
-
 }  // namespace
 
 BodyForces::BodyForces(const Scene& scene, const Layout& layout, const Body& body,
@@ -77,8 +68,8 @@ BodyForces::BodyForces(const Scene& scene, const Layout& layout, const Body& bod
   for (int a = 0; a < 2; ++a) {
     const Axis& axis = layout.axis(a);
     const double lo = a == 0 ? xs[0] : box_[1], hi = a == 0 ? xs[1] : box_[3];
-    lo_[a] = std::max(cell_of(axis, lo) - margin, 0);
-    hi_[a] = std::min(cell_of(axis, hi) + margin + 1, axis.n());
+    lo_[a] = std::max(axis.cell(lo) - margin, 0);
+    hi_[a] = std::min(axis.cell(hi) + margin + 1, axis.n());
     // The box must leave room for the stencils inside the domain.
     const double room = axis.face(std::min(lo_[a] + margin, axis.n()));
     const double top = axis.face(std::max(hi_[a] - margin, 0));
@@ -173,7 +164,7 @@ BodyForces::Sample BodyForces::interpolate(int f, double x, double y) const {
 
 double BodyForces::wall_spacing(double x, double y) const {
   const Axis &ax = layout_.axis(0), &ay = layout_.axis(1);
-  return std::max(ax.width(cell_of(ax, x)), ay.width(cell_of(ay, y)));
+  return std::max(ax.width(ax.cell(x)), ay.width(ay.cell(y)));
 }
 
 BodyForces::Sample BodyForces::wall_fit(int f, double angle) const {

@@ -71,6 +71,15 @@ DmHandle create_dmda(int dim, const std::array<DMBoundaryType, 3>& bt, DMDAStenc
 
 }  // namespace
 
+int Axis::cell(double x) const {
+  int lo = 0, hi = n_;  // faces lo .. hi bracket x
+  while (hi - lo > 1) {
+    const int mid = (lo + hi) / 2;
+    (face(mid) <= x ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 IndexBox dmda_box(DM dm, bool ghosted) {
   PetscInt s[3], m[3];
   if (ghosted) {

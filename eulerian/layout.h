@@ -65,6 +65,8 @@ class Axis {
   double centre(int i) const { return centre_[i + 1]; }    // cells -1 .. n
   double face(int i) const { return face_[i + 1]; }        // faces -1 .. n + 1
   double spacing(int i) const { return spacing_[i + 1]; }  // centre i-1 to centre i, faces 0 .. n
+  // The cell 0 .. n - 1 whose faces bracket x (the first or last one for x outside the axis).
+  int cell(double x) const;
 
  private:
   int n_ = 1;
