@@ -21,10 +21,12 @@ const std::vector<std::string>& metric_names() {
       "isobar_deviation_max", "volume_drift", "density_error_max", "wave_amplitude_ratio",
       // lagrangian: the pointwise J error, the drift of the discrete Cauchy and Kelvin invariants
       "jacobian_pointwise_error_max", "cauchy_invariant_drift_max", "circulation_drift_max",
-      "shake_iterations_mean",
+      "shake_iterations_mean", "node_alternation_energy_max",
       // sph: where the time goes (s) and the mean neighbour count inside the kernel support
       "neighbour_search_seconds", "interaction_seconds", "integration_seconds",
       "neighbours_per_particle",
+      // sph: of particles_lost, those that splashed out over the top of a wall, and the rest
+      "particles_splashed_out", "particles_leaked",
       // eulerian bodies: the surface-integral forces beside the momentum balance's, their
       // relative difference, and how steady the drag is over the last tenth of the run
       "drag_coefficient_surface", "lift_coefficient_surface", "force_balance_difference",

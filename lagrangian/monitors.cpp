@@ -94,8 +94,13 @@ void Monitors::node_pass(const LabelState& s, Snapshot& out, std::vector<double>
   const IndexRange& r = grid_.owned_nodes();
   const Gerstner* wave = flow_.wave();
   const int rows = grid_.nodes_b(), top = rows - 1;
+  const int cols = grid_.nodes_a();
   double* row = sums.data() + head_sums;
   double* col = row + 3 * rows;
+  // Element alternation: per row (and per column when b is periodic) the vertex and mid-node
+  // sums sign(e) u and their masses, 6 entries each.
+  double* erow = col + 3 * cols;
+  double* ecol = erow + 6 * rows;
   for (int j = r.j0; j < r.j1; ++j) {
     for (int i = r.i0; i < r.i1; ++i) {
       const double mass = m(i, j)[0], a = grid_.node_a(i), b = grid_.node_b(j);
@@ -117,6 +122,14 @@ void Monitors::node_pass(const LabelState& s, Snapshot& out, std::vector<double>
       row[3 * j] += si * u[0], row[3 * j + 1] += si * u[1], row[3 * j + 2] += mass;
       if (grid_.periodic_b())
         col[3 * i] += sj * u[0], col[3 * i + 1] += sj * u[1], col[3 * i + 2] += mass;
+      // Node i lies in element i / 2 (a vertex when i is even, the mid-node when odd).
+      const double ei = (i / 2) % 2 ? -1.0 : 1.0, ej = (j / 2) % 2 ? -1.0 : 1.0;
+      double* er = erow + 6 * j + 3 * (i % 2);
+      er[0] += ei * u[0], er[1] += ei * u[1], er[2] += mass;
+      if (grid_.periodic_b()) {
+        double* ec = ecol + 6 * i + 3 * (j % 2);
+        ec[0] += ej * u[0], ec[1] += ej * u[1], ec[2] += mass;
+      }
     }
   }
 }
@@ -126,7 +139,8 @@ Snapshot Monitors::measure(const LabelState& s, const Rattle& dynamics, bool ini
   to_local(grid_.nodes(), s.v, v_local_);
   Snapshot out;
   const int rows = grid_.nodes_b(), cols = grid_.nodes_a();
-  std::vector<double> sums(static_cast<std::size_t>(head_sums + 3 * rows + 3 * cols + rows), 0.0);
+  std::vector<double> sums(
+      static_cast<std::size_t>(head_sums + 3 * rows + 3 * cols + 6 * rows + 6 * cols + rows), 0.0);
   std::vector<double> circulation(static_cast<std::size_t>(rows), 0.0);
   element_pass(s, initial, out, circulation);
   node_pass(s, out, sums);
@@ -150,18 +164,27 @@ Snapshot Monitors::measure(const LabelState& s, const Rattle& dynamics, bool ini
   out.velocity_error = total[2] > 0 ? std::sqrt(total[1] / total[2]) : std::sqrt(total[1]);
   out.surface_mode = {total[3], total[4]};
   out.potential = dynamics.potential_energy(s);
-  double hourglass = 0.0;
+  // Energy of a pattern from the sums (sign u, mass) over n nodes: (1/2) mass |sum / n|^2.
+  auto pattern = [](const double* e, int n) {
+    const double cx = e[0] / n, cy = e[1] / n;
+    return 0.5 * e[2] * (cx * cx + cy * cy);
+  };
+  double alternation = 0.0, hourglass = 0.0;
   const double* row = total.data() + head_sums;
-  for (int j = 0; j < rows; ++j) {
-    const double cx = row[3 * j] / cols, cy = row[3 * j + 1] / cols;
-    hourglass += 0.5 * row[3 * j + 2] * (cx * cx + cy * cy);
-  }
   const double* col = row + 3 * rows;
-  for (int i = 0; grid_.periodic_b() && i < cols; ++i) {
-    const double cx = col[3 * i] / rows, cy = col[3 * i + 1] / rows;
-    hourglass += 0.5 * col[3 * i + 2] * (cx * cx + cy * cy);
+  const double* erow = col + 3 * cols;
+  const double* ecol = erow + 6 * rows;
+  for (int j = 0; j < rows; ++j) {
+    alternation += pattern(row + 3 * j, cols);
+    hourglass += pattern(erow + 6 * j, cols / 2) + pattern(erow + 6 * j + 3, cols / 2);
   }
-  out.hourglass = out.kinetic > 0 ? hourglass / out.kinetic : hourglass;
+  for (int i = 0; grid_.periodic_b() && i < cols; ++i) {
+    alternation += pattern(col + 3 * i, rows);
+    hourglass += pattern(ecol + 6 * i, rows / 2) + pattern(ecol + 6 * i + 3, rows / 2);
+  }
+  const double scale = out.kinetic > 0 ? out.kinetic : 1.0;
+  out.node_alternation = alternation / scale;
+  out.hourglass = hourglass / scale;
   const double* gamma = total.data() + total.size() - rows;
   if (initial) std::copy(gamma, gamma + rows, circulation0_.begin());
   const double gamma_scale = flow_.velocity_scale() * grid_.length_a();
@@ -192,6 +215,7 @@ void Monitors::observe(const LabelState& s, const Rattle& dynamics, bool initial
   weber_max_ = std::max(weber_max_, last_.weber_error);
   distortion_max_ = std::max(distortion_max_, last_.distortion);
   hourglass_max_ = std::max(hourglass_max_, last_.hourglass);
+  node_alternation_max_ = std::max(node_alternation_max_, last_.node_alternation);
   circulation_max_ = std::max(circulation_max_, last_.circulation_drift);
   if (flow_.free_surface()) track_phase(s.t, last_.surface_mode);
 }

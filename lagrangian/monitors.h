@@ -9,9 +9,15 @@
 //                 u_b . X_a, against its exact value and its own initial value; Weber's integral
 //                 u . X_{a_j} - w_j - phi_{a_j} against Gerstner's w and phi; the circulation of u
 //                 along each label row, Kelvin's invariant (inviscid flows);
-//   hourglass     the kinetic energy of the Nyquist ("checkerboard") pattern (-1)^i of the node
-//                 velocities along each periodic label direction, over the kinetic energy: a smooth
-//                 wave or vortex has none, a spurious grid mode shows there;
+//   hourglass     the kinetic energy of the element-to-element sign alternation of the node
+//                 velocities along each periodic label direction (u(node + 2) = -u(node): the
+//                 Bloch wavenumber pi/h of the hourglass and checkerboard modes of Q1 pairings),
+//                 over the kinetic energy. Translation by one element leaves the discrete
+//                 equations unchanged, so in the linear limit a smooth wave's modes never reach
+//                 it: it stays at round-off unless a grid mode there is unstable and grows;
+//   node alternation  the same for the node-to-node alternation (-1)^i, which on Q2 also holds
+//                 the vertex/mid-node difference of a smooth discrete field (a discretisation
+//                 error that converges away with the spacing, not a free mode);
 //   distortion    max cond(dX/da) over the Gauss points;
 //   phase         the phase of the surface line's first Fourier mode in a, fitted by least squares.
 #include <complex>
@@ -33,6 +39,7 @@ struct Snapshot {
   double kinetic = 0, potential = 0;
   double jacobian_pointwise = 0, cauchy_error = 0, cauchy_drift = 0, weber_error = 0;
   double distortion = 0, position_error = 0, velocity_error = 0, hourglass = 0;
+  double node_alternation = 0;
   double circulation_drift = 0;
   std::complex<double> surface_mode;
 };
@@ -68,7 +75,7 @@ class Monitors {
   Snapshot last_;
   double e0_ = 0, ek0_ = 0, drift_max_ = 0, violation_max_ = 0, jacobian_max_ = 0;
   double cauchy_max_ = 0, cauchy_drift_max_ = 0, weber_max_ = 0, distortion_max_ = 0;
-  double hourglass_max_ = 0, circulation_max_ = 0;
+  double hourglass_max_ = 0, circulation_max_ = 0, node_alternation_max_ = 0;
   // Phase of the surface mode: unwrapped value and least-squares sums (n, t, phi, t^2, t phi).
   double phase_ = 0, raw_phase_ = 0;
   std::array<double, 5> fit_{};

@@ -27,6 +27,7 @@ Diagnostics Monitors::diagnostics(const Rattle& dynamics) const {
   }
   v.emplace_back("velocity_error", last_.velocity_error);
   v.emplace_back("hourglass_energy", last_.hourglass);
+  v.emplace_back("node_alternation_energy", last_.node_alternation);
   v.emplace_back("distortion", last_.distortion);
   v.emplace_back("shake_iterations", dynamics.last_iterations());
   return d;
@@ -38,6 +39,7 @@ void Monitors::add_metrics(Metrics& m) const {
   m["jacobian_error_max"] = violation_max_;
   m["jacobian_pointwise_error_max"] = jacobian_max_;
   m["hourglass_energy_max"] = hourglass_max_;
+  m["node_alternation_energy_max"] = node_alternation_max_;
   m["distortion_max"] = distortion_max_;
   if (inviscid_) {
     m["energy_drift"] = energy_drift();
@@ -72,7 +74,8 @@ void Monitors::save(Checkpoint& c) const {
                                        hourglass_max_,
                                        circulation_max_,
                                        phase_,
-                                       raw_phase_};
+                                       raw_phase_,
+                                       node_alternation_max_};
   c.write("lagrangian/monitor/scalars", scalars);
 }
 
@@ -88,6 +91,7 @@ void Monitors::load(const Checkpoint& c) {
   e0_ = s[0], ek0_ = s[1], drift_max_ = s[2], violation_max_ = s[3], jacobian_max_ = s[4];
   cauchy_max_ = s[5], cauchy_drift_max_ = s[6], weber_max_ = s[7], distortion_max_ = s[8];
   hourglass_max_ = s[9], circulation_max_ = s[10], phase_ = s[11], raw_phase_ = s[12];
+  node_alternation_max_ = s.size() > 13 ? s[13] : 0.0;
 }
 
 }  // namespace parallax::lagrangian

@@ -34,8 +34,10 @@ CellGrid::CellGrid(int dim, const Vec& lo, const Vec& hi, double min_size,
 long CellGrid::cell_of(const double* x) const {
   long index = 0, stride = 1;
   for (int a = 0; a < dim_; ++a) {
-    const int i =
-        std::clamp(static_cast<int>(std::floor((x[a] - lo_[a]) * inv_size_[a])), 0, n_[a] - 1);
+    // Clamped as a double first: a particle far beyond the grid (in flight above an open
+    // side) must not overflow the integer.
+    const double c = std::floor((x[a] - lo_[a]) * inv_size_[a]);
+    const int i = static_cast<int>(std::clamp(c, 0.0, static_cast<double>(n_[a] - 1)));
     index += i * stride;
     stride *= n_[a];
   }

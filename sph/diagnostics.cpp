@@ -81,4 +81,18 @@ long free_surface_particles(const System& s) {
   return count;
 }
 
+long particles_outside_box(const System& s, const Scene& scene) {
+  const Domain& d = scene.domain;
+  long count = 0;
+  for (long i = 0; i < s.fluid.size(); ++i) {
+    bool out = false;
+    for (int a = 0; a < s.dim(); ++a) {
+      const double x = s.fluid.x[a][i];
+      out = out || (!s.periodic(a) && (x < d.lo[a] || x > d.hi[a]));
+    }
+    count += out ? 1 : 0;
+  }
+  return count;
+}
+
 }  // namespace parallax::sph

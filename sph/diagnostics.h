@@ -28,5 +28,8 @@ std::optional<double> surface_elevation(const System& s, const Interactions& int
 double pressure_profile_error(const System& s, const Scene& scene);
 // Needs fluid.div_r from a concentration sweep.
 long free_surface_particles(const System& s);
+// Fluid particles beyond the scene's box along a non-periodic axis: a splash in flight above an
+// open top (kept, System::set_escape_bounds).
+long particles_outside_box(const System& s, const Scene& scene);
 
 }  // namespace parallax::sph

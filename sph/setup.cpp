@@ -105,7 +105,7 @@ void set_particle(System& s, long i, const Seed& seed) {
 
 ParticleRegion particle_region(const Scene& scene, const Settings& s) {
   const Domain& d = scene.domain;
-  ParticleRegion r{d.lo, d.hi, {false, false, false}};
+  ParticleRegion r{d.lo, d.hi, d.lo, d.hi, d.lo, d.hi, {false, false, false}};
   const double wall = (wall_layers(s) + 1) * s.dx;
   for (int a = 0; a < s.dim; ++a) {
     r.periodic[a] = d.periodic(a);
@@ -114,14 +114,25 @@ ParticleRegion particle_region(const Scene& scene, const Settings& s) {
       const Boundary& b = d.sides[2 * a + upper];
       const bool solid = b.kind == BoundaryKind::wall || b.kind == BoundaryKind::exact;
       const double margin = solid ? wall : 0.5 * d.length(a);
-      if (upper)
+      // Gravity brings a particle beyond this open side back (outward normal against g).
+      const bool returns = !solid && (upper ? s.acceleration[a] < 0.0 : s.acceleration[a] > 0.0);
+      if (upper) {
         r.hi[a] += margin;
-      else
+        r.keep_hi[a] = returns ? INFINITY : r.hi[a];
+      } else {
         r.lo[a] -= margin;
+        r.keep_lo[a] = returns ? -INFINITY : r.lo[a];
+      }
     }
   }
-  if (s.dim == 2) r.lo[2] = r.hi[2] = 0.0;
+  if (s.dim == 2) r.lo[2] = r.hi[2] = r.keep_lo[2] = r.keep_hi[2] = r.box_lo[2] = r.box_hi[2] = 0.0;
   return r;
+}
+
+std::unique_ptr<System> make_system(const Settings& s, const ParticleRegion& region) {
+  auto system = std::make_unique<System>(s, region.lo, region.hi, region.periodic);
+  system->set_escape_bounds(region.keep_lo, region.keep_hi, region.box_lo, region.box_hi);
+  return system;
 }
 
 void place_fluid(const Scene& scene, System& s) {

@@ -70,8 +70,7 @@ void SphSolver::start(const Scene& scene, const Resolution& level) {
   if (is_root()) {
     for (const auto& w : settings.warnings) fmt::print(stderr, "sph: warning: {}\n", w);
   }
-  const ParticleRegion region = particle_region(scene, settings);
-  system_ = std::make_unique<System>(settings, region.lo, region.hi, region.periodic);
+  system_ = make_system(settings, particle_region(scene, settings));
   build_walls(scene, settings, system_->walls);
   system_->sort_walls();
   place_fluid(scene, *system_);
@@ -117,6 +116,8 @@ Diagnostics SphSolver::diagnostics() const {
     dynamics_->interactions().concentration(*system_);
     d.values.push_back(
         {"free_surface_particles", static_cast<double>(free_surface_particles(*system_))});
+    d.values.push_back(
+        {"particles_outside_box", static_cast<double>(particles_outside_box(*system_, *scene_))});
   }
   return d;
 }
@@ -146,11 +147,15 @@ Metrics SphSolver::metrics() const {
   const System& s = *system_;
   const FluidSummary f = summarize(s);
   const Profile& p = s.profile;
-  Metrics m{
-      {"kinetic_energy", f.kinetic_energy},       {"max_velocity", f.max_velocity},
-      {"density_error_max", f.density_error},     {"particles_lost", static_cast<double>(s.lost)},
-      {"neighbour_search_seconds", p.neighbours}, {"interaction_seconds", p.interactions},
-      {"integration_seconds", p.integration}};
+  Metrics m{{"kinetic_energy", f.kinetic_energy},
+            {"max_velocity", f.max_velocity},
+            {"density_error_max", f.density_error},
+            {"particles_lost", static_cast<double>(s.lost)},
+            {"neighbour_search_seconds", p.neighbours},
+            {"interaction_seconds", p.interactions},
+            {"integration_seconds", p.integration},
+            {"particles_splashed_out", static_cast<double>(s.splashed_out)},
+            {"particles_leaked", static_cast<double>(s.lost - s.splashed_out)}};
   if (advance_seconds_ > 0.0) m["interactions_per_second"] = p.pairs / advance_seconds_;
   if (p.targets > 0.0) m["neighbours_per_particle"] = p.pairs / p.targets;
   if (scene_->initial_as<HydrostaticState>()) {
@@ -182,6 +187,10 @@ void SphSolver::save(Checkpoint& c) const {
   System& s = *system_;
   c.write("sph/time", s.time);
   c.write("sph/lost", s.lost);
+  std::vector<double> where(s.lost_beyond.begin(), s.lost_beyond.end());
+  where.push_back(static_cast<double>(s.lost_non_finite));
+  where.push_back(static_cast<double>(s.splashed_out));
+  c.write("sph/lost_where", where);
   c.write("sph/initial_count", s.initial_count);
   for (const auto& [name, column] : s.fluid.state_columns()) {
     c.write("sph/fluid/" + name, std::span<const double>(*column));
@@ -193,6 +202,12 @@ void SphSolver::load(const Checkpoint& c) {
   System& s = *system_;
   s.time = c.number("sph/time");
   s.lost = c.integer("sph/lost");
+  if (c.has("sph/lost_where")) {
+    const std::vector<double> where = c.array("sph/lost_where");
+    for (int side = 0; side < 6; ++side) s.lost_beyond[side] = std::lround(where.at(side));
+    s.lost_non_finite = std::lround(where.at(6));
+    s.splashed_out = std::lround(where.at(7));
+  }
   s.initial_count = c.integer("sph/initial_count");
   for (const auto& [name, column] : s.fluid.state_columns()) *column = c.array("sph/fluid/" + name);
   s.fluid.resize_work();

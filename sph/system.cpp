@@ -12,7 +12,15 @@ namespace parallax::sph {
 
 System::System(const Settings& s, const Vec& region_lo, const Vec& region_hi,
                std::array<bool, 3> periodic)
-    : settings(s), eos(s.rho0, s.c0), lo_(region_lo), hi_(region_hi), periodic_(periodic) {
+    : settings(s),
+      eos(s.rho0, s.c0),
+      lo_(region_lo),
+      hi_(region_hi),
+      keep_lo_(region_lo),
+      keep_hi_(region_hi),
+      box_lo_(region_lo),
+      box_hi_(region_hi),
+      periodic_(periodic) {
   grid = CellGrid(s.dim, region_lo, region_hi, s.support() * (1.0 + s.skin), periodic);
 }
 
@@ -56,8 +64,8 @@ void System::after_drift() {
   // Branch-free: a periodic axis has no bounds, and NaN fails every comparison.
   double lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
-    lo[a] = periodic_[a] ? -INFINITY : lo_[a];
-    hi[a] = periodic_[a] ? INFINITY : hi_[a];
+    lo[a] = periodic_[a] ? -INFINITY : keep_lo_[a];
+    hi[a] = periodic_[a] ? INFINITY : keep_hi_[a];
   }
   const double *x = fluid.x[0].data(), *y = fluid.x[1].data(), *z = fluid.x[2].data();
   const double *bx = fluid.x_build[0].data(), *by = fluid.x_build[1].data();
@@ -104,25 +112,101 @@ void System::measure_maxima() {
   maxima = {u2, f2, rho_max};
 }
 
+void System::set_escape_bounds(const Vec& keep_lo, const Vec& keep_hi, const Vec& box_lo,
+                               const Vec& box_hi) {
+  keep_lo_ = keep_lo;
+  keep_hi_ = keep_hi;
+  box_lo_ = box_lo;
+  box_hi_ = box_hi;
+}
+
+bool System::over_a_wall(long i, int lost_axis) const {
+  const double reach = settings.support();
+  for (int b = 0; b < dim(); ++b) {
+    if (b == lost_axis) continue;
+    const double x = fluid.x[b][i];
+    if (keep_hi_[b] == INFINITY && x >= box_hi_[b] - reach) return true;
+    if (keep_lo_[b] == -INFINITY && x <= box_lo_[b] + reach) return true;
+  }
+  return false;
+}
+
 bool System::outside(long i) const {
   for (int a = 0; a < dim(); ++a) {
     const double x = fluid.x[a][i];
-    if (!std::isfinite(x) || (!periodic_[a] && (x < lo_[a] || x > hi_[a]))) return true;
+    if (!std::isfinite(x) || (!periodic_[a] && (x < keep_lo_[a] || x > keep_hi_[a]))) return true;
   }
   return false;
 }
 
 void System::drop_lost(const std::vector<char>& out, long count) {
+  const auto where = [&](long i) {
+    std::string at = fmt::format("({:.4g}", fluid.x[0][i]);
+    for (int a = 1; a < dim(); ++a) at += fmt::format(", {:.4g}", fluid.x[a][i]);
+    return at + ") m";
+  };
+  std::vector<std::string> leaks;  // leaked (not splashed out): each is logged, up to 10 in all
+  for (long i = 0; i < fluid.size(); ++i) {
+    if (!out[i]) continue;
+    bool finite = true;
+    for (int a = 0; a < dim(); ++a) finite = finite && std::isfinite(fluid.x[a][i]);
+    if (!finite) {
+      ++lost_non_finite;
+      continue;
+    }
+    for (int a = 0; a < dim(); ++a) {
+      if (periodic_[a]) continue;
+      const double x = fluid.x[a][i];
+      if (x < keep_lo_[a] || x > keep_hi_[a]) {
+        ++lost_beyond[2 * a + (x > keep_hi_[a] ? 1 : 0)];
+        if (over_a_wall(i, a)) {
+          ++splashed_out;
+        } else if (lost - splashed_out + static_cast<long>(leaks.size()) < 10) {
+          leaks.push_back(where(i));
+        }
+        break;
+      }
+    }
+  }
   lost += count;
   fluid.remove(out);
+  for (const std::string& at : leaks) {
+    fmt::print(stderr,
+               "sph: t = {:.6g} s: a fluid particle left the domain at {}, not over the "
+               "top of a wall\n",
+               time, at);
+  }
   if (lost > 0.01 * initial_count) {
     throw SolverUnstable(
         fmt::format("{} of {} fluid particles ({:.2g} %) have left the domain by "
-                    "t = {:.6g} s (more than 1 %): the flow splashed out of the "
+                    "t = {:.6g} s (more than 1 %): {}; the flow splashed out of the "
                     "box or leaked through a wall",
-                    lost, initial_count, 100.0 * lost / initial_count, time));
+                    lost, initial_count, 100.0 * lost / initial_count, time, lost_summary()));
+  }
+  // The first loss and every doubling of the count are logged: a bounded record of when.
+  if (lost >= 2 * lost_logged_) {
+    fmt::print(stderr, "sph: t = {:.6g} s: {} fluid particle(s) lost so far ({})\n", time, lost,
+               lost_summary());
+    lost_logged_ = std::max(lost, 1L);
   }
   sort_fluid();
+}
+
+std::string System::lost_summary() const {
+  static const char axis[] = {'x', 'y', 'z'};
+  std::string s;
+  auto add = [&](const std::string& part) { s += (s.empty() ? "" : ", ") + part; };
+  for (int side = 0; side < 6; ++side) {
+    if (lost_beyond[side] == 0) continue;
+    const int a = side / 2;
+    const double bound = side % 2 ? keep_hi_[a] : keep_lo_[a];
+    add(fmt::format("{} beyond {} {} {:.4g} m", lost_beyond[side], axis[a], side % 2 ? ">" : "<",
+                    bound));
+  }
+  if (lost_non_finite > 0)
+    add(fmt::format("{} with a position that is not finite", lost_non_finite));
+  if (splashed_out > 0) add(fmt::format("{} of them over the top of a wall", splashed_out));
+  return s.empty() ? "none" : s;
 }
 
 void System::equation_of_state() {

@@ -7,6 +7,7 @@
 //   than 1 % stops the run), and the cell lists are rebuilt once a particle has moved more than
 //   half the skin since the last build (positions are wrapped into periodic boxes then).
 #include <array>
+#include <string>
 
 #include "core/vec.h"
 #include "sph/cell_grid.h"
@@ -44,6 +45,13 @@ class System {
   CellList fluid_cells, wall_cells;
   double time = 0.0;
   long initial_count = 0, lost = 0;
+  // Where the lost particles went: beyond the lower and upper bound of each axis (x-, x+, y-,
+  // y+, z-, z+), and with a position that is not finite.
+  std::array<long, 6> lost_beyond{};
+  long lost_non_finite = 0;
+  // Of the lost, those that left beyond a side while at (or within a kernel support below) the
+  // top of an open box: a splash out over the top of a wall.
+  long splashed_out = 0;
   Vec hydrostatic_origin = Vec::Zero();  // where rho_H = rho0 (the top of the fluid at rest)
   Profile profile;
   StepMaxima maxima;
@@ -63,6 +71,14 @@ class System {
   void restore_cells();
   // After positions changed: drops lost particles, re-sorts when the lists went stale.
   void after_drift();
+  // A particle is lost once it leaves [keep_lo, keep_hi] (by default the particle region). Beyond
+  // an open side that gravity pulls back toward the fluid the bound is infinite: a splash above
+  // the open top of a tank is in flight and falls back (the cell grid clamps it into its last
+  // row of cells, where the neighbour search stays exact); it is lost only if it comes down
+  // outside the walls.
+  // box_lo, box_hi: the scene's box, whose open sides are the tops of the walls beside them.
+  void set_escape_bounds(const Vec& keep_lo, const Vec& keep_hi, const Vec& box_lo,
+                         const Vec& box_hi);
   bool outside(long i) const;
   // The time-step maxima of the current state (after a start or a restart).
   void measure_maxima();
@@ -72,7 +88,11 @@ class System {
  private:
   void after_drift(double moved2, long leaving);
   void drop_lost(const std::vector<char>& out, long count);
-  Vec lo_, hi_;
+  // "3 beyond x = 4.04 m, 1 not finite": where the lost particles went.
+  std::string lost_summary() const;
+  bool over_a_wall(long i, int lost_axis) const;
+  Vec lo_, hi_, keep_lo_, keep_hi_, box_lo_, box_hi_;
+  long lost_logged_ = 0;  // the count at the last log line
   std::array<bool, 3> periodic_;
 };
 

@@ -24,8 +24,7 @@ inline Rig make_rig(const std::string& yaml, const std::vector<std::string>& ove
   Rig r;
   r.scene = parse_scene(yaml, "test.yaml", overrides, solver_schemas());
   r.settings = resolve_settings(r.scene, r.scene.level("sph", 0));
-  const ParticleRegion region = particle_region(r.scene, r.settings);
-  r.system = std::make_unique<System>(r.settings, region.lo, region.hi, region.periodic);
+  r.system = make_system(r.settings, particle_region(r.scene, r.settings));
   build_walls(r.scene, r.settings, r.system->walls);
   r.system->sort_walls();
   place_fluid(r.scene, *r.system);

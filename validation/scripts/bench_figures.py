@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Figures of a Parallax benchmark, from bench.csv and the runs' monitor.csv files.
 
-For each scene: <scene>_error_vs_cost.png (every error metric of every solver against the median wall
-time, log-log: the speed-accuracy trade) and <scene>_series.png (the key time series of every solver's
+For each scene: <scene>_error_vs_cost.png (the error metrics against the median wall time, log-log: the
+speed-accuracy trade; with several solvers, the metrics two or more of them report, when there are any) and <scene>_series.png (the key time series of every solver's
 finest level overlaid, the exact solution dashed).
 
 usage: bench_figures.py BENCH_CSV OUT_DIR
@@ -38,8 +38,16 @@ def error_vs_cost(scene, rows, out_dir):
     fig, ax = plt.subplots(figsize=(7.5, 5.5))
     drawn = 0
     columns = [c for c in rows[0].keys() if is_error(c)]
+    solvers = sorted({r["solver"] for r in rows})
+
+    def reporting(column):
+        return {r["solver"] for r in rows if r["status"] == "ok" and number(r[column]) > 0}
+
+    shared = [c for c in columns if len(reporting(c)) >= 2]
+    if shared:
+        columns = shared  # side by side: what the solvers have in common
     markers = "osD^v<>px*"
-    for si, solver in enumerate(sorted({r["solver"] for r in rows})):
+    for si, solver in enumerate(solvers):
         mine = sorted((r for r in rows if r["solver"] == solver and r["status"] == "ok"),
                       key=lambda r: int(r["level"]))
         for mi, column in enumerate(columns):
