@@ -145,6 +145,7 @@ void System::drop_lost(const std::vector<char>& out, long count) {
     for (int a = 1; a < dim(); ++a) at += fmt::format(", {:.4g}", fluid.x[a][i]);
     return at + ") m";
   };
+  const long leaked_before = lost - splashed_out;
   std::vector<std::string> leaks;  // leaked (not splashed out): each is logged, up to 10 in all
   for (long i = 0; i < fluid.size(); ++i) {
     if (!out[i]) continue;
@@ -161,7 +162,7 @@ void System::drop_lost(const std::vector<char>& out, long count) {
         ++lost_beyond[2 * a + (x > keep_hi_[a] ? 1 : 0)];
         if (over_a_wall(i, a)) {
           ++splashed_out;
-        } else if (lost - splashed_out + static_cast<long>(leaks.size()) < 10) {
+        } else if (leaked_before + static_cast<long>(leaks.size()) < 10) {
           leaks.push_back(where(i));
         }
         break;
