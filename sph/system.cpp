@@ -90,7 +90,7 @@ void System::after_drift(double moved2, long leaving) {
   if (leaving > 0) {
     const long n = fluid.size();
     std::vector<char> out(n, 0);
-    for (long i = 0; i < n; ++i) out[i] = outside(i) ? 1 : 0;
+    for (long i = 0; i < n; ++i) out[i] = escape(i) != inside ? 1 : 0;
     drop_lost(out, leaving);
   } else if (moved2 > half_skin * half_skin) {
     sort_fluid();
@@ -131,12 +131,17 @@ bool System::over_a_wall(long i, int lost_axis) const {
   return false;
 }
 
-bool System::outside(long i) const {
+int System::escape(long i) const {
+  for (int a = 0; a < dim(); ++a) {
+    if (!std::isfinite(fluid.x[a][i])) return not_finite;
+  }
   for (int a = 0; a < dim(); ++a) {
     const double x = fluid.x[a][i];
-    if (!std::isfinite(x) || (!periodic_[a] && (x < keep_lo_[a] || x > keep_hi_[a]))) return true;
+    if (periodic_[a]) continue;
+    if (x < keep_lo_[a]) return 2 * a;
+    if (x > keep_hi_[a]) return 2 * a + 1;
   }
-  return false;
+  return inside;
 }
 
 void System::drop_lost(const std::vector<char>& out, long count) {
@@ -149,24 +154,16 @@ void System::drop_lost(const std::vector<char>& out, long count) {
   std::vector<std::string> leaks;  // leaked (not splashed out): each is logged, up to 10 in all
   for (long i = 0; i < fluid.size(); ++i) {
     if (!out[i]) continue;
-    bool finite = true;
-    for (int a = 0; a < dim(); ++a) finite = finite && std::isfinite(fluid.x[a][i]);
-    if (!finite) {
+    const int side = escape(i);
+    if (side == inside) continue;
+    if (side == not_finite) {
       ++lost_non_finite;
-      continue;
-    }
-    for (int a = 0; a < dim(); ++a) {
-      if (periodic_[a]) continue;
-      const double x = fluid.x[a][i];
-      if (x < keep_lo_[a] || x > keep_hi_[a]) {
-        ++lost_beyond[2 * a + (x > keep_hi_[a] ? 1 : 0)];
-        if (over_a_wall(i, a)) {
-          ++splashed_out;
-        } else if (leaked_before + static_cast<long>(leaks.size()) < 10) {
-          leaks.push_back(where(i));
-        }
-        break;
-      }
+    } else if (over_a_wall(i, side / 2)) {
+      ++lost_beyond[side];
+      ++splashed_out;
+    } else {
+      ++lost_beyond[side];
+      if (leaked_before + static_cast<long>(leaks.size()) < 10) leaks.push_back(where(i));
     }
   }
   lost += count;

@@ -79,7 +79,10 @@ class System {
   // box_lo, box_hi: the scene's box, whose open sides are the tops of the walls beside them.
   void set_escape_bounds(const Vec& keep_lo, const Vec& keep_hi, const Vec& box_lo,
                          const Vec& box_hi);
-  bool outside(long i) const;
+  // Where particle i is: `inside` the escape bounds, beyond side 2 a (lower) or 2 a + 1 (upper)
+  // of axis a, or `not_finite`.
+  static constexpr int inside = -1, not_finite = 6;
+  int escape(long i) const;
   // The time-step maxima of the current state (after a start or a restart).
   void measure_maxima();
   void equation_of_state();
