@@ -22,6 +22,8 @@ const std::vector<std::string>& metric_names() {
       // lagrangian: the pointwise J error, the drift of the discrete Cauchy and Kelvin invariants
       "jacobian_pointwise_error_max", "cauchy_invariant_drift_max", "circulation_drift_max",
       "shake_iterations_mean", "node_alternation_energy_max",
+      // lagrangian, scheme spectral: grid-scale content, the bottom line's work, the Newton solve
+      "nyquist_energy_max", "bottom_work", "newton_iterations_mean", "jacobian_factorizations",
       // sph: where the time goes (s) and the mean neighbour count inside the kernel support
       "neighbour_search_seconds", "interaction_seconds", "integration_seconds",
       "neighbours_per_particle",

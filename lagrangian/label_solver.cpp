@@ -129,8 +129,4 @@ std::vector<StabilityBound> LabelSolver::bounds(const Scene& scene, const Resolu
   return b;
 }
 
-std::unique_ptr<Solver> make_solver() {
-  return std::make_unique<LabelSolver>();
-}
-
 }  // namespace parallax::lagrangian

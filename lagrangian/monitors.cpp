@@ -14,10 +14,6 @@ namespace {
 constexpr int max_slots = 6;  // jacobian, cauchy, cauchy drift, weber, distortion, position
 constexpr int head_sums = 5;  // kinetic, velocity error^2, velocity^2, surface mode (re, im)
 
-double wrap(double x) {
-  return std::remainder(x, 2.0 * std::numbers::pi);
-}
-
 }  // namespace
 
 Monitors::Monitors(const LabelGrid& grid, const LabelFlow& flow, ::Vec mass, bool inviscid)
@@ -204,8 +200,7 @@ void Monitors::observe(const LabelState& s, const Rattle& dynamics, bool initial
   const double e = last_.kinetic + last_.potential;
   if (initial) {
     e0_ = e, ek0_ = last_.kinetic;
-    fit_ = {};
-    raw_phase_ = phase_ = std::arg(last_.surface_mode);
+    phase_.start(last_.surface_mode);
   }
   drift_max_ = std::max(drift_max_, std::abs(e - e0_));
   violation_max_ = std::max(violation_max_, dynamics.last_violation());
@@ -217,14 +212,7 @@ void Monitors::observe(const LabelState& s, const Rattle& dynamics, bool initial
   hourglass_max_ = std::max(hourglass_max_, last_.hourglass);
   node_alternation_max_ = std::max(node_alternation_max_, last_.node_alternation);
   circulation_max_ = std::max(circulation_max_, last_.circulation_drift);
-  if (flow_.free_surface()) track_phase(s.t, last_.surface_mode);
-}
-
-void Monitors::track_phase(double t, std::complex<double> mode) {
-  const double raw = std::arg(mode);
-  phase_ += wrap(raw - raw_phase_);
-  raw_phase_ = raw;
-  fit_[0] += 1.0, fit_[1] += t, fit_[2] += phase_, fit_[3] += t * t, fit_[4] += t * phase_;
+  if (flow_.free_surface()) phase_.add(s.t, last_.surface_mode);
 }
 
 double Monitors::energy_drift() const {
@@ -233,10 +221,8 @@ double Monitors::energy_drift() const {
 
 double Monitors::phase_speed_error() const {
   const Gerstner* wave = flow_.wave();
-  const double n = fit_[0], det = n * fit_[3] - fit_[1] * fit_[1];
-  if (!wave || n < 3 || !(det > 0)) return NAN;
-  const double omega = -(n * fit_[4] - fit_[1] * fit_[2]) / det;  // the phase falls as -omega t
-  return std::abs(omega / wave->omega() - 1.0);
+  if (!wave) return NAN;
+  return std::abs(phase_.omega() / wave->omega() - 1.0);
 }
 
 }  // namespace parallax::lagrangian

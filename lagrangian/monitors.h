@@ -26,6 +26,7 @@
 #include "core/solver.h"
 #include "lagrangian/label_flow.h"
 #include "lagrangian/label_state.h"
+#include "lagrangian/phase_fit.h"
 
 namespace parallax {
 class Checkpoint;
@@ -63,7 +64,6 @@ class Monitors {
   Snapshot measure(const LabelState& s, const Rattle& dynamics, bool initial);
   void element_pass(const LabelState& s, bool initial, Snapshot& out, std::vector<double>& rows);
   void node_pass(const LabelState& s, Snapshot& out, std::vector<double>& sums);
-  void track_phase(double t, std::complex<double> mode);
 
   const LabelGrid& grid_;
   const LabelFlow& flow_;
@@ -76,9 +76,7 @@ class Monitors {
   double e0_ = 0, ek0_ = 0, drift_max_ = 0, violation_max_ = 0, jacobian_max_ = 0;
   double cauchy_max_ = 0, cauchy_drift_max_ = 0, weber_max_ = 0, distortion_max_ = 0;
   double hourglass_max_ = 0, circulation_max_ = 0, node_alternation_max_ = 0;
-  // Phase of the surface mode: unwrapped value and least-squares sums (n, t, phi, t^2, t phi).
-  double phase_ = 0, raw_phase_ = 0;
-  std::array<double, 5> fit_{};
+  PhaseFit phase_;  // of the surface mode
 };
 
 }  // namespace parallax::lagrangian

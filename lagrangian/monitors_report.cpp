@@ -61,7 +61,7 @@ void Monitors::save(Checkpoint& c) const {
       {grid_.elements_a(), grid_.elements_b(), 1}, {r.i0, r.j0, 0}, {r.i1 - r.i0, r.j1 - r.j0, 1}};
   c.write("lagrangian/monitor/cauchy0", cauchy0_, block, gauss_points);
   c.write("lagrangian/monitor/circulation0", circulation0_);
-  c.write("lagrangian/monitor/fit", std::vector<double>(fit_.begin(), fit_.end()));
+  c.write("lagrangian/monitor/fit", phase_.sums());
   const std::vector<double> scalars = {e0_,
                                        ek0_,
                                        drift_max_,
@@ -73,8 +73,8 @@ void Monitors::save(Checkpoint& c) const {
                                        distortion_max_,
                                        hourglass_max_,
                                        circulation_max_,
-                                       phase_,
-                                       raw_phase_,
+                                       phase_.phase(),
+                                       phase_.raw(),
                                        node_alternation_max_};
   c.write("lagrangian/monitor/scalars", scalars);
 }
@@ -86,11 +86,11 @@ void Monitors::load(const Checkpoint& c) {
   c.read("lagrangian/monitor/cauchy0", cauchy0_, block, gauss_points);
   circulation0_ = c.array("lagrangian/monitor/circulation0");
   const auto fit = c.array("lagrangian/monitor/fit");
-  std::copy(fit.begin(), fit.end(), fit_.begin());
   const auto s = c.array("lagrangian/monitor/scalars");
   e0_ = s[0], ek0_ = s[1], drift_max_ = s[2], violation_max_ = s[3], jacobian_max_ = s[4];
   cauchy_max_ = s[5], cauchy_drift_max_ = s[6], weber_max_ = s[7], distortion_max_ = s[8];
-  hourglass_max_ = s[9], circulation_max_ = s[10], phase_ = s[11], raw_phase_ = s[12];
+  hourglass_max_ = s[9], circulation_max_ = s[10];
+  phase_.restore(fit, s[11], s[12]);
   node_alternation_max_ = s.size() > 13 ? s[13] : 0.0;
 }
 

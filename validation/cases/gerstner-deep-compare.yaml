@@ -19,8 +19,10 @@ reference:
   source: analytic (Gerstner 1802); X = a - A e^{kb} sin(ka - wt), Y = b + A e^{kb} cos(ka - wt), w^2 = g k
 solvers:
   lagrangian:
-    # Two periods: the label grid holds (it tangles after about 6.6 periods at kA = 0.3, README).
-    levels: [{cells: [8, 8], dt: 0.001, cfl: 1.0}, {cells: [16, 16], dt: 0.001, cfl: 1.0}, {cells: [32, 32], dt: 0.001, cfl: 1.0}]
+    # The vorticity scheme (as gerstner-deep), dt = T/800; --set solvers.lagrangian.scheme=q2 with
+    # cells [8, 8], [16, 16], [32, 32] gives the Q2 scheme's figures (lagrangian/README.md).
+    scheme: spectral
+    levels: [{cells: [9, 8], dt: 0.001, cfl: 1.0}, {cells: [13, 12], dt: 0.001, cfl: 1.0}, {cells: [17, 16], dt: 0.001, cfl: 1.0}]
     quick_levels: 0  # a benchmark (parallax bench), not CI-sized
   sph:
     # The wave settings of gerstner-deep (no artificial viscosity, no shifting, h = 2 dx).

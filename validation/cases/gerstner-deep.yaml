@@ -1,5 +1,5 @@
 name: gerstner-deep
-about: Gerstner's trochoidal deep-water wave, kA = 0.3, one wavelength (1 m) periodic, depth one wavelength, the bottom label line moving with the exact orbits
+about: Gerstner's trochoidal deep-water wave, kA = 0.3, one wavelength (1 m) periodic, depth one wavelength, the bottom label line moving with the exact orbits, over ten periods
 fluid: {density: 1000.0}
 gravity: [0.0, -9.81]
 domain:
@@ -21,10 +21,13 @@ solvers:
   exact:
     levels: [{cells: [32, 32]}]
   lagrangian:
-    # Q2 labels, Taylor–Hood pressure, RATTLE (lagrangian/README.md). Over ten periods at kA = 0.3
-    # the label grid tangles near the surface after ~5 s (a surface vortical instability, see the
-    # README): the run ends unstable. The one-period scenes gerstner-deep-period*.yaml hold its checks.
-    levels: [{cells: [16, 16], dt: 0.002}]
+    # The vorticity scheme (lagrangian/README.md): Fourier x Chebyshev labels, 17 nodes in a and 16
+    # intervals in b, holding J and the Cauchy invariant of every cell. The levels halve dt on that
+    # grid, whose space error (below 1e-6 A over a period, gerstner-deep-labels) is far below the
+    # time error: they measure the order in time. The Q2 scheme tangles here after ~5 s (README).
+    scheme: spectral
+    levels: [{cells: [17, 16], dt: 0.002, cfl: 1.0}, {cells: [17, 16], dt: 0.001, cfl: 1.0}, {cells: [17, 16], dt: 0.0005, cfl: 1.0}]
+    quick_levels: 1
   sph:
     # Wave settings (sph/README.md, wave decay): inviscid without artificial viscosity, no shifting
     # (both damp the wave), h = 2 dx. Defaults (alpha 0.02, shifting, h = 1.3 dx) decay at 0.34 1/s.
@@ -41,3 +44,24 @@ checks:
     solver: sph
     above: 0.5
     about: SPH waves attenuate; after ten periods the wave keeps at least half its amplitude (measured 0.74 at dx = 1/40, 0.08 with the default alpha, shifting and h)
+  - metric: position_error_max
+    solver: lagrangian
+    order: 1.8
+    about: issue 5 - max over labels of |X - X_exact| / A after ten periods, second order in dt (measured 6.6e-4, 1.7e-4, 4.2e-5 for dt = 0.002, 0.001, 0.0005)
+  - metric: phase_speed_error
+    solver: lagrangian
+    below: 1.0e-4
+    about: issue 5 - the surface's first Fourier mode travels at sqrt(g/k) within 1e-4 (measured 1.0e-5 at the default level, dt = 0.002)
+  - metric: jacobian_error_max
+    solver: lagrangian
+    below: 1.0e-11
+    about: issue 5 - J = J0 at the Newton tolerance (1e-12) in every cell at every step
+  - metric: cauchy_invariant_drift_max
+    solver: lagrangian
+    below: 1.0e-9
+    about: issue 5 - the Cauchy invariant J w of every cell at its value at t = 0 to round-off, over the invariant's scale 2 omega (kA)^2 (measured 7.8e-12 and 1.6e-11 at kA = 0.3, 1.4e-10 at kA = 0.1; the floor is the round-off of the velocity differences over dt through the spectral derivatives, which falls as kA while the invariant falls as (kA)^2)
+  - metric: energy_drift
+    solver: lagrangian
+    levels: [1]
+    below: 1.0e-6
+    about: issue 5 - the energy balance over ten periods, relative to E_kin(0) - the energy of each step at its midpoint against the first step's plus the work of the prescribed bottom line (measured at dt = 0.002, 0.001, 0.0005 - kA = 0.3 6.2e-8, 1.5e-8, 4e-9; at dt = 0.002 kA = 0.6 gives 3.0e-6, hence level 1, dt = 0.001)

@@ -1,0 +1,115 @@
+#include "lagrangian/spectral_grid.h"
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+namespace parallax::lagrangian {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// The periodic cardinal function of node 0 of n equispaced nodes on a period `length`, and its
+// derivative, at offset x (for even n the Nyquist mode enters as a cosine, whose derivative at the
+// nodes vanishes, as in the differentiation matrix).
+std::pair<double, double> cardinal(int n, double length, double x) {
+  const double th = pi * x / length, s = std::sin(th), c = std::cos(th);
+  const double sn = std::sin(n * th), cn = std::cos(n * th);
+  if (std::abs(s) < 1e-9) return {n % 2 ? c * cn : cn, 0.0};
+  const double k = pi / length;
+  if (n % 2) return {sn / (n * s), k * (n * cn * s - sn * c) / (n * s * s)};
+  return {sn * c / (n * s), k * (n * cn * c / s - sn / (s * s)) / n};
+}
+
+}  // namespace
+
+SpectralGrid::SpectralGrid(int na, int nb, double a0, double length_a, double depth)
+    : na_(na), nb_(nb), a0_(a0), length_a_(length_a), depth_(depth) {
+  const int r = nb + 1;
+  for (int j = 0; j < r; ++j) {
+    s_.push_back(-std::cos(pi * j / nb));
+    b_.push_back(-depth + 0.5 * depth * (s_.back() + 1.0));
+    wb_.push_back((j % 2 ? -1.0 : 1.0) * (j == 0 || j == nb ? 0.5 : 1.0));
+  }
+  mi_.setZero(nb, r);
+  for (int m = 0; m < nb; ++m) {
+    const double s = -std::cos(pi * (m + 0.5) / nb);
+    bg_.push_back(-depth + 0.5 * depth * (s + 1.0));
+    wg_.push_back(pi / nb * std::sqrt(1.0 - s * s) * 0.5 * depth);
+    for (int j = 0; j < r; ++j) mi_(m, j) = wb_[j] / (s - s_[j]);
+    mi_.row(m) /= mi_.row(m).sum();
+  }
+  dl_.setZero(r, r);
+  for (int i = 0; i < r; ++i) {
+    for (int j = 0; j < r; ++j) {
+      if (i != j) dl_(i, j) = (wb_[j] / wb_[i]) / (s_[i] - s_[j]);
+    }
+    dl_(i, i) = -dl_.row(i).sum();
+  }
+  dl_ *= 2.0 / depth;
+  dg_ = mi_ * dl_;
+  fa_.setZero(na, na);
+  for (int i = 0; i < na; ++i) {
+    for (int l = 0; l < na; ++l) {
+      if (i == l) continue;
+      const double th = pi * (i - l) / na, sign = (i - l) % 2 ? -1.0 : 1.0;
+      fa_(i, l) = pi / length_a * sign * (na % 2 ? 1.0 / std::sin(th) : 1.0 / std::tan(th));
+    }
+  }
+  const long nc = cell_count(), nn = node_count();
+  da_full_.setZero(nc, nn);
+  db_full_.setZero(nc, nn);
+  for (int m = 0; m < nb; ++m) {
+    for (int j = 0; j < r; ++j) {
+      for (int i = 0; i < na; ++i) {
+        db_full_(m * na + i, j * na + i) = dg_(m, j);
+        for (int l = 0; l < na; ++l) da_full_(m * na + i, j * na + l) = mi_(m, j) * fa_(i, l);
+      }
+    }
+  }
+  Eigen::MatrixXd down = dl_;
+  down.row(nb).setZero();
+  down(nb, nb) = 1.0;
+  integrator_.compute(down);
+}
+
+double SpectralGrid::spacing() const {
+  double h = length_a_ / na_;
+  for (int j = 0; j < nb_; ++j) h = std::min(h, b_[j + 1] - b_[j]);
+  return h;
+}
+
+Field SpectralGrid::integrate_down(const Field& g) const {
+  Field rhs = g;
+  rhs.row(nb_).setZero();
+  return integrator_.solve(rhs);
+}
+
+SpectralGrid::Point SpectralGrid::evaluate(const Field& f, double a, double b) const {
+  Eigen::VectorXd sa(na_), dsa(na_);
+  for (int i = 0; i < na_; ++i) {
+    const auto [v, d] = cardinal(na_, length_a_, a - this->a(i));
+    sa[i] = v, dsa[i] = d;
+  }
+  const Eigen::VectorXd col = f * sa, dcol = f * dsa, dbcol = dl_ * col;
+  // Barycentric interpolation in s = 2 (b + H) / H - 1.
+  const double s = 2.0 * (b + depth_) / depth_ - 1.0;
+  double num = 0, numa = 0, numb = 0, den = 0;
+  for (int j = 0; j <= nb_; ++j) {
+    const double ds = s - s_[j];
+    if (std::abs(ds) < 1e-14) return {col[j], dcol[j], dbcol[j]};
+    const double w = wb_[j] / ds;
+    num += w * col[j], numa += w * dcol[j], numb += w * dbcol[j], den += w;
+  }
+  return {num / den, numa / den, numb / den};
+}
+
+std::complex<double> SpectralGrid::first_mode(const Eigen::RowVectorXd& row) const {
+  std::complex<double> c = 0;
+  const double k = 2.0 * pi / length_a_;
+  for (int i = 0; i < na_; ++i) c += row[i] * std::exp(std::complex<double>(0.0, -k * a(i)));
+  return 2.0 * c / static_cast<double>(na_);
+}
+
+}  // namespace parallax::lagrangian
