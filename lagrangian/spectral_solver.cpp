@@ -136,6 +136,10 @@ void SpectralLabelSolver::start(const Scene& scene, const Resolution& level) {
   distortion_time_ = NAN;
   steps_ = 0;
   dt_older_ = 0.0;
+  // A solver started again begins a new run: no maxima or work carried over.
+  e0_ = ek0_ = drift_max_ = jacobian_max_ = pointwise_max_ = cauchy_max_ = 0.0;
+  cauchy_drift_max_ = weber_max_ = distortion_max_ = nyquist_max_ = 0.0;
+  reference_dt_ = bottom_work_ = 0.0;
   observe(true);
 }
 
