@@ -32,41 +32,36 @@ CauchyStep::CauchyStep(const SpectralGrid& grid, double g,
     : grid_(grid), g_(g), bottom_(std::move(bottom)), o_(o) {}
 
 Eigen::VectorXd CauchyStep::jacobian(const SpectralState& s) const {
-  const Field xa = grid_.da_cells(s.x).array() + 1.0, xb = grid_.db_cells(s.x);
-  const Field ya = grid_.da_cells(s.y), yb = grid_.db_cells(s.y).array() + 1.0;
-  return flat(xa.cwiseProduct(yb) - xb.cwiseProduct(ya));
+  const SpectralGrid::Gradient g = grid_.gradient(s.x, s.y);
+  return flat(g.xa.cwiseProduct(g.yb) - g.xb.cwiseProduct(g.ya));
 }
 
-Eigen::VectorXd CauchyStep::cauchy(const Field& x0, const Field& y0, const Field& x1,
-                                   const Field& y1, double dt) const {
-  // u_a X_b - u_b X_a + v_a Y_b - v_b Y_a with u = (X1 - X0) / dt, X = X0: the midpoint value.
-  const Field dx = (x1 - x0) / dt, dy = (y1 - y0) / dt;
-  const Field xa = grid_.da_cells(x0).array() + 1.0;
-  const Field w = grid_.da_cells(dx).cwiseProduct(grid_.db_cells(x0)) -
-                  grid_.db_cells(dx).cwiseProduct(xa) +
-                  grid_.da_cells(dy).cwiseProduct(Field(grid_.db_cells(y0).array() + 1.0)) -
-                  grid_.db_cells(dy).cwiseProduct(grid_.da_cells(y0));
+Eigen::VectorXd CauchyStep::cauchy(const SpectralGrid::Gradient& g0, const Field& u,
+                                   const Field& v) const {
+  // u_a X_b - u_b X_a + v_a Y_b - v_b Y_a, X at the step's start: the midpoint value.
+  const Field w = grid_.da_cells(u).cwiseProduct(g0.xb) - grid_.db_cells(u).cwiseProduct(g0.xa) +
+                  grid_.da_cells(v).cwiseProduct(g0.yb) - grid_.db_cells(v).cwiseProduct(g0.ya);
   return flat(w);
 }
 
 void CauchyStep::start(const SpectralState& s) {
   j0_ = jacobian(s);
   // The invariant of the velocity at t = 0 (the bilinear form is linear in u).
-  omega0_ = cauchy(s.x, s.y, s.x + s.vx, s.y + s.vy, 1.0);
+  omega0_ = cauchy(grid_.gradient(s.x, s.y), s.vx, s.vy);
   const double u = std::max(s.vx.lpNorm<Eigen::Infinity>(), s.vy.lpNorm<Eigen::Infinity>());
   omega_scale_ = omega0_.lpNorm<Eigen::Infinity>() + u / grid_.length_a();
   factored_ = false;
 }
 
-Eigen::VectorXd CauchyStep::residual(const SpectralState& s, const Field& x1, const Field& y1,
-                                     double dt, double t1) const {
+Eigen::VectorXd CauchyStep::residual(const SpectralState& s, const SpectralGrid::Gradient& g0,
+                                     const Field& x1, const Field& y1, double dt, double t1) const {
   const long nc = grid_.cell_count();
   const int na = grid_.na(), nb = grid_.nb();
   Eigen::VectorXd r(2 * grid_.node_count());
   SpectralState next;
   next.x = x1, next.y = y1;
   r.segment(0, nc) = jacobian(next) - j0_;
-  r.segment(nc, nc) = cauchy(s.x, s.y, x1, y1, dt) - omega0_;
+  r.segment(nc, nc) = cauchy(g0, (x1 - s.x) / dt, (y1 - s.y) / dt) - omega0_;
   const double c = 2.0 / (dt + s.dt_prev);
   const Eigen::RowVectorXd ax = c * ((x1.row(nb) - s.x.row(nb)) / dt - s.vx.row(nb));
   const Eigen::RowVectorXd ay = c * ((y1.row(nb) - s.y.row(nb)) / dt - s.vy.row(nb));
@@ -86,28 +81,20 @@ std::pair<Eigen::RowVectorXd, Eigen::RowVectorXd> CauchyStep::surface_tangent(
   return {xa, ya};
 }
 
-void CauchyStep::factor(const SpectralState& s, const Field& x1, const Field& y1, double dt) {
+void CauchyStep::factor(const SpectralState& s, const SpectralGrid::Gradient& g0, const Field& x1,
+                        const Field& y1, double dt) {
   const long nc = grid_.cell_count(), nn = grid_.node_count();
   const int na = grid_.na(), nb = grid_.nb();
   const Eigen::MatrixXd& da = grid_.da_matrix();
   const Eigen::MatrixXd& db = grid_.db_matrix();
   Eigen::MatrixXd k = Eigen::MatrixXd::Zero(2 * nn, 2 * nn);
-  {
-    const Eigen::VectorXd xa = flat(grid_.da_cells(x1)).array() + 1.0,
-                          xb = flat(grid_.db_cells(x1));
-    const Eigen::VectorXd ya = flat(grid_.da_cells(y1)),
-                          yb = flat(grid_.db_cells(y1)).array() + 1.0;
-    k.block(0, 0, nc, nn) = yb.asDiagonal() * da - ya.asDiagonal() * db;
-    k.block(0, nn, nc, nn) = xa.asDiagonal() * db - xb.asDiagonal() * da;
-  }
-  {
-    const Eigen::VectorXd xa = flat(grid_.da_cells(s.x)).array() + 1.0,
-                          xb = flat(grid_.db_cells(s.x));
-    const Eigen::VectorXd ya = flat(grid_.da_cells(s.y)),
-                          yb = flat(grid_.db_cells(s.y)).array() + 1.0;
-    k.block(nc, 0, nc, nn) = (xb.asDiagonal() * da - xa.asDiagonal() * db) / dt;
-    k.block(nc, nn, nc, nn) = (yb.asDiagonal() * da - ya.asDiagonal() * db) / dt;
-  }
+  // d J / d(x, y) at the iterate.
+  const SpectralGrid::Gradient g1 = grid_.gradient(x1, y1);
+  k.block(0, 0, nc, nn) = flat(g1.yb).asDiagonal() * da - flat(g1.ya).asDiagonal() * db;
+  k.block(0, nn, nc, nn) = flat(g1.xa).asDiagonal() * db - flat(g1.xb).asDiagonal() * da;
+  // d (J w) / d(x, y): linear, with the gradient at the step's start, over dt.
+  k.block(nc, 0, nc, nn) = (flat(g0.xb).asDiagonal() * da - flat(g0.xa).asDiagonal() * db) / dt;
+  k.block(nc, nn, nc, nn) = (flat(g0.yb).asDiagonal() * da - flat(g0.ya).asDiagonal() * db) / dt;
   const double c = 2.0 / (dt * (dt + s.dt_prev));
   const auto [xa, ya] = surface_tangent(s);
   for (int i = 0; i < na; ++i) {
@@ -128,6 +115,7 @@ void CauchyStep::step(SpectralState& s, double dt) {
   // Guess: the last velocity advanced by the last acceleration.
   const double lead = 0.5 * (dt + s.dt_prev);
   const Field gx = s.x + dt * (s.vx + lead * s.ax), gy = s.y + dt * (s.vy + lead * s.ay);
+  const SpectralGrid::Gradient g0 = grid_.gradient(s.x, s.y);
   Field x1 = gx, y1 = gy;
   // Converged when every block of the residual is within the tolerance of its scale: J (1), the
   // invariant (its size), the surface momentum (g) and the bottom line (the label period); or
@@ -141,7 +129,7 @@ void CauchyStep::step(SpectralState& s, double dt) {
   auto newton = [&](bool full, int limit) {
     double previous = INFINITY;
     for (int it = 0;; ++it) {
-      const Eigen::VectorXd r = residual(s, x1, y1, dt, t1);
+      const Eigen::VectorXd r = residual(s, g0, x1, y1, dt, t1);
       if (!r.allFinite()) return -1;
       res = {r.segment(0, nc).lpNorm<Eigen::Infinity>(),
              r.segment(nc, nc).lpNorm<Eigen::Infinity>() / omega_scale_,
@@ -149,18 +137,18 @@ void CauchyStep::step(SpectralState& s, double dt) {
              r.segment(2 * nc + na, na).lpNorm<Eigen::Infinity>() / grid_.length_a()};
       if (*std::max_element(res.begin(), res.end()) <= tol || previous <= floor) return it + 1;
       if (it >= limit) return -1;
-      if (full) factor(s, x1, y1, dt);
+      if (full) factor(s, g0, x1, y1, dt);
       const Eigen::VectorXd d = lu_.solve(r);
       const double size = d.lpNorm<Eigen::Infinity>();
       if (!full && size > previous) return -1;
       x1 -= unflat(d, 0, rows, na);
       y1 -= unflat(d, nn, rows, na);
       // Refactor at the current iterate when the modified iteration contracts slowly.
-      if (!full && size > 0.1 * previous) factor(s, x1, y1, dt);
+      if (!full && size > 0.1 * previous) factor(s, g0, x1, y1, dt);
       previous = size;
     }
   };
-  if (!factored_ || factored_dt_ != dt || factored_dt_prev_ != s.dt_prev) factor(s, x1, y1, dt);
+  if (!factored_ || factored_dt_ != dt || factored_dt_prev_ != s.dt_prev) factor(s, g0, x1, y1, dt);
   int it = newton(false, 12);
   if (it < 0) {
     x1 = gx, y1 = gy;
@@ -176,7 +164,6 @@ void CauchyStep::step(SpectralState& s, double dt) {
   }
   last_iterations_ = it;
   total_iterations_ += last_iterations_;
-  last_cauchy_ = (cauchy(s.x, s.y, x1, y1, dt) - omega0_).lpNorm<Eigen::Infinity>();
   const double c = 2.0 / (dt + s.dt_prev);
   const Field vx = (x1 - s.x) / dt, vy = (y1 - s.y) / dt;
   s.ax = c * (vx - s.vx), s.ay = c * (vy - s.vy);

@@ -49,20 +49,21 @@ class CauchyStep {
   const Eigen::VectorXd& jacobian0() const { return j0_; }
   const Eigen::VectorXd& cauchy0() const { return omega0_; }
   Eigen::VectorXd jacobian(const SpectralState& s) const;
-  // J w per cell for the step from (x0, y0) to (x1, y1) over dt.
-  Eigen::VectorXd cauchy(const Field& x0, const Field& y0, const Field& x1, const Field& y1,
-                         double dt) const;
+  // J w per cell for the step from the map with gradient g0 at the mean velocity (u, v): the
+  // midpoint value (the bilinear form is linear in the velocity).
+  Eigen::VectorXd cauchy(const SpectralGrid::Gradient& g0, const Field& u, const Field& v) const;
   int last_iterations() const { return last_iterations_; }
   long total_iterations() const { return total_iterations_; }
   long factorizations() const { return factorizations_; }
-  double last_cauchy_residual() const { return last_cauchy_; }
 
  private:
-  Eigen::VectorXd residual(const SpectralState& s, const Field& x1, const Field& y1, double dt,
-                           double t1) const;
+  // The residual at (x1, y1); g0 is the gradient at the step's start, fixed over the step.
+  Eigen::VectorXd residual(const SpectralState& s, const SpectralGrid::Gradient& g0,
+                           const Field& x1, const Field& y1, double dt, double t1) const;
   // (X_a, Y_a) along the surface row at t.
   std::pair<Eigen::RowVectorXd, Eigen::RowVectorXd> surface_tangent(const SpectralState& s) const;
-  void factor(const SpectralState& s, const Field& x1, const Field& y1, double dt);
+  void factor(const SpectralState& s, const SpectralGrid::Gradient& g0, const Field& x1,
+              const Field& y1, double dt);
 
   const SpectralGrid& grid_;
   double g_;
@@ -74,7 +75,7 @@ class CauchyStep {
   double factored_dt_ = 0, factored_dt_prev_ = 0;
   int last_iterations_ = 0;
   long total_iterations_ = 0, factorizations_ = 0;
-  double last_cauchy_ = 0, omega_scale_ = 1.0;
+  double omega_scale_ = 1.0;
 };
 
 }  // namespace parallax::lagrangian

@@ -35,6 +35,13 @@ class SpectralGrid {
   Field at_cells(const Field& f) const { return mi_ * f; }
   Field da_cells(const Field& f) const { return mi_ * f * fa_.transpose(); }
   Field db_cells(const Field& f) const { return dg_ * f; }
+  // The label gradient of the map (a + x, b + y) at the Gauss rows, x and y its displacements.
+  struct Gradient {
+    Field xa, xb, ya, yb;
+  };
+  Gradient gradient(const Field& x, const Field& y) const {
+    return {da_cells(x).array() + 1.0, db_cells(x), da_cells(y), db_cells(y).array() + 1.0};
+  }
   // Label derivatives at the nodes.
   Field da_nodes(const Field& f) const { return f * fa_.transpose(); }
   Field db_nodes(const Field& f) const { return dl_ * f; }

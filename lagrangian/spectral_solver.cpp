@@ -11,17 +11,11 @@
 #include "core/output.h"
 #include "core/parallel.h"
 #include "lagrangian/label_solver.h"
+#include "lagrangian/q2_element.h"
 
 namespace parallax::lagrangian {
 
 namespace {
-
-// The 2-norm condition number of [[xa, xb], [ya, yb]].
-double condition(double xa, double xb, double ya, double yb) {
-  const double f = xa * xa + xb * xb + ya * ya + yb * yb, d = std::abs(xa * yb - xb * ya);
-  const double root = std::sqrt(std::max(0.0, f * f - 4.0 * d * d));
-  return d > 0 ? std::sqrt((f + root) / std::max(f - root, 1e-300)) : INFINITY;
-}
 
 std::vector<double> values(const Field& f) {
   return {f.data(), f.data() + f.size()};
@@ -181,14 +175,13 @@ SpectralSnapshot SpectralLabelSolver::measure() const {
   SpectralSnapshot out;
   const Field u = s.velocity_x(), v = s.velocity_y();
   const Field uc = g.at_cells(u), vc = g.at_cells(v), yc = g.at_cells(s.y);  // Y - b
-  const Field xa = g.da_cells(s.x).array() + 1.0, xb = g.db_cells(s.x);
-  const Field ya = g.da_cells(s.y), yb = g.db_cells(s.y).array() + 1.0;
+  const auto [xa, xb, ya, yb] = g.gradient(s.x, s.y);
   const Eigen::VectorXd& j0 = step_->jacobian0();
   // The invariant of the last step (its midpoint), or the initial one before any step.
   Eigen::VectorXd jw = step_->cauchy0();
   if (steps_ > 0) {
     const double dt = s.dt_prev;
-    jw = step_->cauchy(s.x - dt * s.vx, s.y - dt * s.vy, s.x, s.y, dt);
+    jw = step_->cauchy(g.gradient(s.x - dt * s.vx, s.y - dt * s.vy), s.vx, s.vy);
   }
   double err = 0, norm = 0;
   for (int m = 0; m < nb; ++m) {
@@ -206,7 +199,8 @@ SpectralSnapshot SpectralLabelSolver::measure() const {
       out.jacobian_pointwise = std::max(out.jacobian_pointwise, std::abs(jac - wave.jacobian(b)));
       out.cauchy_error = std::max(out.cauchy_error, std::abs(jw[c] - wave.cauchy_invariant(b)));
       out.cauchy_drift = std::max(out.cauchy_drift, std::abs(jw[c] - step_->cauchy0()[c]));
-      out.distortion = std::max(out.distortion, condition(xa(m, i), xb(m, i), ya(m, i), yb(m, i)));
+      out.distortion =
+          std::max(out.distortion, condition_number(xa(m, i), xb(m, i), ya(m, i), yb(m, i)));
       // Weber: u . X_a = w(b) + phi_a, u . X_b = phi_b with phi = (wA/k) e^{kb} sin(theta).
       const double th = wave.k() * (a - g.a(0)) - wave.omega() * s.t;
       const double cw = wave.omega() * wave.orbit_radius(b);
@@ -451,7 +445,7 @@ void SpectralLabelSolver::write(Output& out) const {
       vorticity.push_back(
           (va(j, i) * yb(j, i) - vb(j, i) * ya(j, i) - xa(j, i) * ub(j, i) + xb(j, i) * ua(j, i)) /
           jac);
-      distortion.push_back(condition(xa(j, i), xb(j, i), ya(j, i), yb(j, i)));
+      distortion.push_back(condition_number(xa(j, i), xb(j, i), ya(j, i), yb(j, i)));
     }
   }
   const Block nodes{{na + 1, rows, 1}, {0, 0, 0}, {na + 1, rows, 1}};
