@@ -46,14 +46,19 @@
 // 0.977 and -1.017 to 0.982 (D/16, D/32, D/64 near the body): half the swing 0.971, 0.995, 1.000
 // about a midpoint of -0.019, -0.018, -0.018 (time means -0.017, -0.016, -0.015; the cylinder sits
 // 0.005 below the channel's axis, and on the axis the lift stays at 1e-9, test_bodies.cpp). The
-// swing has converged; the offset, which keeps the maximum below 0.99, moves little, and the
-// staircase gives the same (-0.019 and -0.018 at D/16 and D/32, half swings 0.976, 0.990). The
+// swing moves little from D/32 to D/64; the offset, which keeps the maximum below 0.99, neither;
+// the staircase gives the same (-0.019 and -0.018 at D/16 and D/32, half swings 0.976, 0.990). The
 // Shortley–Weller wall stencil in place of Gibou's symmetric one lowers the maximum lift (0.910
 // against 0.952 at D/16) and raises the 2D-1 drag error (0.12 % against 0.07 %). OpenFOAM
 // (pimpleFoam, backward, body-fitted O-grid, dt = 0.00025; eulerian/bench/openfoam_dfg2d2.py)
-// puts the midpoint at the same place: -0.0173 on 26k and on 41k cells, with Cl_max 0.963 and
-// 0.984 (last peaks 0.9832, 0.9834), minimum -0.998 and -1.018: the offset is not particular to
-// this scheme.
+// puts the midpoint at the same place, -0.017 on 26k, 41k, 59k and 80k cells: the offset is not
+// particular to this scheme. Its swing does not settle on those meshes: Cl_max 0.963, 0.984,
+// 0.995, 1.002 (the last three from the approach to the limit cycle after starting from a coarser
+// case's fields, --map-from), rising at order 1.5-2 in the cell size, at a step fixed while the
+// Courant number grows; it passes through the band and cannot say where the maximum converges.
+// This solver's two sequences extrapolate to about 0.987 (staircase 0.9570, 0.9719, 0.9795 at
+// D/16, D/32, D/64: order 0.97; cut cells: above), so which side of 0.99 the maximum lies on is
+// not settled by either code.
 //
 // References: Harlow & Welch 1965, Phys. Fluids 8:2182; Kim & Moin 1985, J. Comput. Phys. 59:308;
 // Brown, Cortez & Minion 2001, J. Comput. Phys. 168:464; Verstappen & Veldman 2003, J. Comput.

@@ -6,7 +6,14 @@ state, to compare with `parallax run validation/cases/cylinder-dfg-2d2.yaml`. No
 
     python3 eulerian/bench/openfoam_dfg2d2.py --case /tmp/of/dfg [--cells 40] [--dt 0.00025] \
         [--end 8] [--ranks 2] [--from 6]
+    python3 eulerian/bench/openfoam_dfg2d2.py --case /tmp/of/fine --cells 60 --end 7.5 \
+        --from 6.5 --map-from /tmp/of/dfg
     python3 eulerian/bench/openfoam_dfg2d2.py --case /tmp/of/dfg --analyse-only [--from 6]
+
+--map-from starts from the last fields of another case (mapFields; the exact inflow put back on
+this mesh's inlet), so that a fine mesh need not develop the shedding from rest; the lift's peaks
+then approach the limit cycle geometrically (about 0.55 per period here), so read the last peaks
+or let the run go on until they settle.
 
 Needs Debian's `openfoam` package (v1912 on Debian 12: `apt-get install openfoam`).
 
@@ -21,19 +28,18 @@ Backward Euler in time would be first order: the scheme is `backward` (second or
 differences in space, PISO with two pressure corrections and one non-orthogonal correction.
 Coefficients are per unit span with the mean inflow velocity 1 and the diameter 0.1."""
 import argparse
+import glob
 import math
 import os
 import re
 import shutil
-import subprocess
 import sys
 
-HEADER = "FoamFile {{ version 2.0; format ascii; class {cls}; object {obj}; }}\n"
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+sys.path.insert(0, os.path.join(ROOT, "validation", "scripts"))
+from openfoam_case import foam as run_foam, require, write  # noqa: E402
 
-
-def write(path, cls, obj, body):
-    with open(path, "w") as f:
-        f.write(HEADER.format(cls=cls, obj=obj) + body)
+WHO = "openfoam_dfg2d2"
 
 
 def block_mesh(n):
@@ -87,14 +93,14 @@ def block_mesh(n):
     return text + ");\n"
 
 
-def write_case(case, n, dt, end, ranks):
+def write_case(case, n, dt, end, ranks, start=0.0):
     for sub in ("system", "constant", "0"):
         os.makedirs(os.path.join(case, sub), exist_ok=True)
     s = lambda name: os.path.join(case, "system", name)
     write(s("blockMeshDict"), "dictionary", "blockMeshDict", block_mesh(n))
     write(s("controlDict"), "dictionary", "controlDict", f"""application pimpleFoam;
-startFrom startTime; startTime 0; stopAt endTime; endTime {end}; deltaT {dt};
-writeControl runTime; writeInterval {end}; purgeWrite 1; writeFormat ascii; writePrecision 8;
+startFrom startTime; startTime {start:.10g}; stopAt endTime; endTime {end}; deltaT {dt};
+writeControl runTime; writeInterval {end - start:.10g}; purgeWrite 1; writeFormat ascii; writePrecision 8;
 timeFormat general; timePrecision 8; runTimeModifiable false;
 functions
 {{
@@ -132,21 +138,10 @@ PIMPLE { nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 1; }
           "simulationType laminar;\n")
 
 
-def foam(case, *cmd, ranks=1):
-    """Runs an OpenFOAM command in the case with the package's environment; its log in log.<cmd>."""
-    line = " ".join(cmd)
-    if ranks > 1:
-        line = f"mpirun --allow-run-as-root --oversubscribe -np {ranks} {line} -parallel"
-    log = os.path.join(case, "log." + cmd[0])
-    shell = f". /usr/share/openfoam/etc/bashrc >/dev/null 2>&1; cd '{case}' && {line}"
-    with open(log, "w") as f:
-        if subprocess.call(["bash", "-c", shell], stdout=f, stderr=subprocess.STDOUT) != 0:
-            sys.exit(f"openfoam_dfg2d2: '{line}' failed, see {log}")
-
 
 def write_fields(case):
     """0/U with the parabola at the inlet face centres (from writeCellCentres) and 0/p."""
-    foam(case, "postProcess", "-func", "writeCellCentres", "-time", "0")
+    run_foam(WHO, case, "postProcess", "-func", "writeCellCentres", "-time", "0")
     text = open(os.path.join(case, "0", "Cy")).read()
     inlet = text[text.index("inlet"):]
     m = re.search(r"value\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(([^)]*)\)", inlet, re.S)
@@ -181,8 +176,38 @@ boundaryField
 """)
 
 
+def latest_time(case):
+    times = [d for d in os.listdir(case) if re.fullmatch(r"[0-9.eE+-]+", d)]
+    times = [d for d in times if float(d) > 0.0]
+    if not times:
+        sys.exit(f"{WHO}: {case} has no time directory after 0 to start from")
+    return max(times, key=float)
+
+
+def map_from(case, source):
+    """Starts the case from the source case's last fields (mapFields, same patches), with the
+    exact inflow parabola put back at this mesh's inlet faces."""
+    t0 = latest_time(source)
+    shutil.copytree(os.path.join(case, "0"), os.path.join(case, t0), dirs_exist_ok=True)
+    run_foam(WHO, case, "mapFields", source, "-consistent", "-sourceTime", t0)
+    exact = open(os.path.join(case, "0", "U")).read()
+    inlet = re.compile(r"    inlet \{.*?\); \}\n", re.S)
+    mapped_path = os.path.join(case, t0, "U")
+    mapped = open(mapped_path).read()
+    block = re.search(r"\n    inlet\s*\{.*?\n    \}\n", mapped, re.S)
+    if block is None:
+        sys.exit(f"{WHO}: no inlet patch in {mapped_path}")
+    fixed = inlet.search(exact).group(0)
+    open(mapped_path, "w").write(mapped[:block.start()] + "\n" + fixed + mapped[block.end():])
+    return float(t0)
+
+
 def analyse(case, start):
-    path = os.path.join(case, "postProcessing", "forceCoeffs1", "0", "coefficient.dat")
+    runs = sorted(glob.glob(os.path.join(case, "postProcessing", "forceCoeffs1", "*")),
+                  key=lambda d: float(os.path.basename(d)))
+    if not runs:
+        sys.exit(f"{WHO}: no forceCoeffs output in {case}/postProcessing")
+    path = os.path.join(runs[-1], "coefficient.dat")
     t, cd, cl = [], [], []
     for line in open(path):
         if line.startswith("#") or not line.strip():
@@ -215,18 +240,24 @@ def main():
     p.add_argument("--ranks", type=int, default=2)
     p.add_argument("--from", dest="start", type=float, default=6.0,
                    help="analyse the coefficients from this time on")
+    p.add_argument("--map-from", metavar="CASE",
+                   help="start from the last fields of this (coarser) case instead of rest")
     p.add_argument("--analyse-only", action="store_true")
     a = p.parse_args()
     case = os.path.abspath(a.case)
     if not a.analyse_only:
-        if shutil.which("pimpleFoam") is None:
-            sys.exit("openfoam_dfg2d2: pimpleFoam not found (apt-get install openfoam)")
-        write_case(case, a.cells, a.dt, a.end, a.ranks)
-        foam(case, "blockMesh")
+        require(WHO)
+        start = float(latest_time(os.path.abspath(a.map_from))) if a.map_from else 0.0
+        write_case(case, a.cells, a.dt, a.end, a.ranks, start)
+        run_foam(WHO, case, "blockMesh")
         write_fields(case)
+        if a.map_from:
+            map_from(case, os.path.abspath(a.map_from))
         if a.ranks > 1:
-            foam(case, "decomposePar", "-force")
-        foam(case, "pimpleFoam", ranks=a.ranks)
+            run_foam(WHO, case, "decomposePar", "-force")
+        run_foam(WHO, case, "pimpleFoam", ranks=a.ranks)
+        if a.ranks > 1:
+            run_foam(WHO, case, "reconstructPar", "-latestTime")
     analyse(case, a.start)
 
 

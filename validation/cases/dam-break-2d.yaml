@@ -27,7 +27,7 @@ checks:
     solver: sph
     below: 0.05
     about: issue 6 - surge front within 5 % of Koshizuka & Oka and of Martin & Moyce up to T = 2.5
-    open: issue 6 - not met; measured 0.16 at spacing 0.02 (level 0)
+    open: "issue 6 - not met; measured 0.16 at spacing 0.02 (level 0); OpenFOAM interFoam (VOF) on the same release 0.19 (sph/README.md)"
   - metric: particles_lost
     solver: sph
     below: 0.5
