@@ -55,7 +55,9 @@
 // particular to this scheme. Its swing does not settle on those meshes: Cl_max 0.963, 0.984,
 // 0.995, 1.002 (the last three from the approach to the limit cycle after starting from a coarser
 // case's fields, --map-from), rising at order 1.5-2 in the cell size, at a step fixed while the
-// Courant number grows; it passes through the band and cannot say where the maximum converges.
+// Courant number grows; much of that rise is the step's: on 59k cells dt = 0.000125 lowers Cl_max
+// from 0.995 to about 0.979 (minimum -1.028 to -1.014), where this solver's maximum moves by less
+// than 0.1 % with its step. So OpenFOAM cannot say where the maximum converges.
 // This solver's two sequences extrapolate to about 0.987 (staircase 0.9570, 0.9719, 0.9795 at
 // D/16, D/32, D/64: order 0.97; cut cells: above), so which side of 0.99 the maximum lies on is
 // not settled by either code.
