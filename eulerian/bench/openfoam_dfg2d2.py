@@ -100,8 +100,8 @@ def write_case(case, n, dt, end, ranks, start=0.0):
     write(s("blockMeshDict"), "dictionary", "blockMeshDict", block_mesh(n))
     write(s("controlDict"), "dictionary", "controlDict", f"""application pimpleFoam;
 startFrom startTime; startTime {start:.10g}; stopAt endTime; endTime {end}; deltaT {dt};
-writeControl runTime; writeInterval {end - start:.10g}; purgeWrite 1; writeFormat ascii; writePrecision 8;
-timeFormat general; timePrecision 8; runTimeModifiable false;
+writeControl runTime; writeInterval {end - start:.10g}; purgeWrite 1; writeFormat ascii;
+writePrecision 8; timeFormat general; timePrecision 8; runTimeModifiable false;
 functions
 {{
     forceCoeffs1
@@ -136,7 +136,6 @@ PIMPLE { nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 1; }
           "transportModel Newtonian;\nnu 0.001;\n")
     write(c("turbulenceProperties"), "dictionary", "turbulenceProperties",
           "simulationType laminar;\n")
-
 
 
 def write_fields(case):
@@ -184,10 +183,9 @@ def latest_time(case):
     return max(times, key=float)
 
 
-def map_from(case, source):
-    """Starts the case from the source case's last fields (mapFields, same patches), with the
-    exact inflow parabola put back at this mesh's inlet faces."""
-    t0 = latest_time(source)
+def map_from(case, source, t0):
+    """Starts the case at time t0 from the source case's fields there (mapFields, same patches),
+    with the exact inflow parabola put back at this mesh's inlet faces."""
     shutil.copytree(os.path.join(case, "0"), os.path.join(case, t0), dirs_exist_ok=True)
     run_foam(WHO, case, "mapFields", source, "-consistent", "-sourceTime", t0)
     exact = open(os.path.join(case, "0", "U")).read()
@@ -199,7 +197,6 @@ def map_from(case, source):
         sys.exit(f"{WHO}: no inlet patch in {mapped_path}")
     fixed = inlet.search(exact).group(0)
     open(mapped_path, "w").write(mapped[:block.start()] + "\n" + fixed + mapped[block.end():])
-    return float(t0)
 
 
 def analyse(case, start):
@@ -247,12 +244,13 @@ def main():
     case = os.path.abspath(a.case)
     if not a.analyse_only:
         require(WHO)
-        start = float(latest_time(os.path.abspath(a.map_from))) if a.map_from else 0.0
-        write_case(case, a.cells, a.dt, a.end, a.ranks, start)
+        source = os.path.abspath(a.map_from) if a.map_from else None
+        t0 = latest_time(source) if source else "0"
+        write_case(case, a.cells, a.dt, a.end, a.ranks, float(t0))
         run_foam(WHO, case, "blockMesh")
         write_fields(case)
-        if a.map_from:
-            map_from(case, os.path.abspath(a.map_from))
+        if source:
+            map_from(case, source, t0)
         if a.ranks > 1:
             run_foam(WHO, case, "decomposePar", "-force")
         run_foam(WHO, case, "pimpleFoam", ranks=a.ranks)

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The OpenFOAM peer on the 2D dam break (Koshizuka & Oka 1996, Martin & Moyce 1952): writes an
 interFoam (two-phase VOF) case of the `dam-break-2d` scene, runs it and reads the surge front on the
-floor, to compare with `parallax run validation/cases/dam-break-2d.yaml --solver sph`. Not part of CI.
+floor, to compare with `parallax run validation/cases/dam-break-2d.yaml --solver sph`. Not part of
+CI.
 
     python3 sph/bench/openfoam_dambreak.py --case /tmp/of/dam [--width 1] [--cells 50] \
         [--wall noSlip|slip] [--sigma 0] [--ranks 2]
@@ -22,7 +23,6 @@ import argparse
 import glob
 import math
 import os
-import shutil
 import sys
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
@@ -76,8 +76,9 @@ functions
         type sets; libs ("libsampling.so");
         writeControl adjustableRunTime; writeInterval {out:.10g};
         interpolationScheme cell; setFormat raw; fields (alpha.water);
-        sets (row {{ type uniform; axis x; start ({0.5 * dx:.10g} {0.5 * dx:.10g} {0.5 * dx:.10g});
-                     end ({4 * L - 0.5 * dx:.10g} {0.5 * dx:.10g} {0.5 * dx:.10g}); nPoints {nx}; }});
+        sets (row {{ type uniform; axis x; nPoints {nx};
+                     start ({0.5 * dx:.10g} {0.5 * dx:.10g} {0.5 * dx:.10g});
+                     end ({4 * L - 0.5 * dx:.10g} {0.5 * dx:.10g} {0.5 * dx:.10g}); }});
     }}
 }}
 """)
@@ -110,7 +111,8 @@ relaxationFactors { equations { ".*" 1; } }
 (volScalarFieldValue alpha.water 0);
 regions
 (
-    boxToCell {{ box (-1 -1 -1) ({L:.10g} {2 * L:.10g} 1); fieldValues (volScalarFieldValue alpha.water 1); }}
+    boxToCell {{ box (-1 -1 -1) ({L:.10g} {2 * L:.10g} 1);
+                 fieldValues (volScalarFieldValue alpha.water 1); }}
 );
 """)
     # Debian's OpenFOAM ships scotch as a stub: split along x into equal cell counts.
@@ -132,7 +134,7 @@ sigma {a.sigma};
         os.path.join(case, "0", name), cls, name,
         f"dimensions {dims};\ninternalField uniform {internal};\nboundaryField\n{{\n{bc}"
         "    frontAndBack { type empty; }\n}\n")
-    z("alpha.water.orig", "volScalarField", "[0 0 0 0 0 0 0]", 0,
+    z("alpha.water", "volScalarField", "[0 0 0 0 0 0 0]", 0,
       f'    "({walls})" {{ type zeroGradient; }}\n'
       "    atmosphere { type inletOutlet; inletValue uniform 0; value uniform 0; }\n")
     z("U", "volVectorField", "[0 1 -1 0 0 0 0]", "(0 0 0)",
@@ -141,7 +143,6 @@ sigma {a.sigma};
     z("p_rgh", "volScalarField", "[1 -1 -2 0 0 0 0]", 0,
       f'    "({walls})" {{ type fixedFluxPressure; value uniform 0; }}\n'
       "    atmosphere { type totalPressure; p0 uniform 0; }\n")
-    shutil.copy(os.path.join(case, "0", "alpha.water.orig"), os.path.join(case, "0", "alpha.water"))
 
 
 
@@ -157,10 +158,11 @@ def read_reference(name):
 
 
 def interpolate(xs, ys, x):
+    """ys at the first place where xs reaches x (linear), NaN if it never does."""
     for i in range(1, len(xs)):
         if xs[i] >= x:
             return ys[i - 1] + (ys[i] - ys[i - 1]) * (x - xs[i - 1]) / (xs[i] - xs[i - 1])
-    return ys[-1]
+    return float("nan")
 
 
 def front(path):
@@ -175,9 +177,7 @@ def front(path):
 def analyse(case, width):
     files = glob.glob(os.path.join(case, "postProcessing", "floor", "*", "row_alpha.water.xy"))
     if not files:
-        files = glob.glob(os.path.join(case, "postProcessing", "floor", "*", "row*.xy"))
-    if not files:
-        sys.exit(f"openfoam_dambreak: no floor samples under {case}/postProcessing/floor")
+        sys.exit(f"{WHO}: no floor samples under {case}/postProcessing/floor")
     series = sorted((float(os.path.basename(os.path.dirname(f))), front(f)) for f in files)
     tau = time_scale(width)
     big_t = [0.0] + [t / tau for t, _ in series]
@@ -194,8 +194,7 @@ def analyse(case, width):
             zs = interpolate(big_t, z, t)
             worst = max(worst, abs(zs / zr - 1.0))
             # When the simulated front first reaches the measured Z: the delay read as a time.
-            t_at = next((big_t[i - 1] + (big_t[i] - big_t[i - 1]) * (zr - z[i - 1]) / (z[i] - z[i - 1])
-                         for i in range(1, len(z)) if z[i] >= zr > z[i - 1]), float("nan"))
+            t_at = interpolate(z, big_t, zr)
             rows.append(f"T {t:.3f}: Z {zs:.3f} vs {zr:.3f} ({zs / zr - 1:+.3f}), reached at T "
                         f"{t_at:.3f} (dT {t - t_at:+.3f})")
         print(f"{name}:\n  " + "\n  ".join(rows))

@@ -20,7 +20,7 @@ def require(who):
 
 
 def foam(who, case, *cmd, ranks=1):
-    """Runs an OpenFOAM command in the case; its log in log.<cmd>. Exits naming the log on failure."""
+    """Runs an OpenFOAM command in the case (log in log.<cmd>); exits naming the log on failure."""
     line = " ".join(cmd)
     if ranks > 1:
         line = f"mpirun --allow-run-as-root --oversubscribe -np {ranks} {line} -parallel"
