@@ -32,7 +32,9 @@ const std::vector<std::string>& metric_names() {
       // eulerian bodies: the surface-integral forces beside the momentum balance's, their
       // relative difference, and how steady the drag is over the last tenth of the run
       "drag_coefficient_surface", "lift_coefficient_surface", "force_balance_difference",
-      "drag_coefficient_change", "drag_coefficient_surface_max", "lift_coefficient_surface_max"};
+      "drag_coefficient_change", "drag_coefficient_surface_max", "lift_coefficient_surface_max",
+      // eulerian bodies: the low ends of the drag and lift swings of a shedding wake
+      "drag_coefficient_min", "lift_coefficient_min"};
   return names;
 }
 

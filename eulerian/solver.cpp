@@ -350,6 +350,10 @@ class EulerianSolver : public Solver {
       if (std::isfinite(dmax)) {
         m["drag_coefficient_max"] = dmax;
         m["lift_coefficient_max"] = max_of(s, from, &ForceRecord::lift);
+        // The low ends of the swings: with the maxima they give the swing's midpoint and
+        // amplitude, which the high-precision 2D-2 reference also lists.
+        m["drag_coefficient_min"] = -max_of(s, from, &ForceRecord::drag, -1.0);
+        m["lift_coefficient_min"] = -max_of(s, from, &ForceRecord::lift, -1.0);
         m["drag_coefficient_surface_max"] = max_of(s, from, &ForceRecord::drag_surface);
         m["lift_coefficient_surface_max"] = max_of(s, from, &ForceRecord::lift_surface);
       }
@@ -362,10 +366,12 @@ class EulerianSolver : public Solver {
     }
   }
 
-  static double max_of(const std::vector<ForceRecord>& s, double from, double ForceRecord::*field) {
+  // The largest of sign * field over t >= from (sign -1: minus the smallest).
+  static double max_of(const std::vector<ForceRecord>& s, double from, double ForceRecord::*field,
+                       double sign = 1.0) {
     double v = -INFINITY;
     for (const ForceRecord& r : s) {
-      if (r.t >= from) v = std::max(v, r.*field);
+      if (r.t >= from) v = std::max(v, sign * (r.*field));
     }
     return v;
   }

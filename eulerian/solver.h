@@ -35,32 +35,25 @@
 // 0.012 % (staircase 0.055, 0.027, 0.039 %), pressure differences -2.0, -0.47, -0.10 % (-2.4,
 // -0.78, -0.21 %) and the two force measurements 4.7, 1.3, 0.23 % apart (6.5, 3.2, 0.59 %), so the
 // 2D-1 scene uses them; on 2D-2 at D/32 they give Cd_max 3.2406, just above its band [3.22, 3.24],
-// and Cl_max 0.977 (staircase 3.2338, 0.972), so the shedding scenes keep the staircase. There
-// the maximum lift stays below its band on every grid tried at D/32 (0.949-0.978; a uniform grid
-// with cut cells 0.978) and moves by less than 0.1 % with the time step, the force box, or the
-// grid upstream and in the far wake; with cut cells it is 0.977, 0.981, 0.983 at D/32, D/48,
-// D/64, converging at order 1.3 towards about 0.987, just below the band. The shortfall is made
-// near the body: D/64 only in [0.12, 0.30] x [0.12, 0.28] and D/32 elsewhere gives 0.982; the
-// outflow (a channel twice as long: +0.07 % at D/16) and the averaging window (the lift peaks are
-// constant to 1e-5 from t = 8 to 12) are not it. The lift swings from -0.990 to 0.952, -1.013 to
-// 0.977 and -1.017 to 0.982 (D/16, D/32, D/64 near the body): half the swing 0.971, 0.995, 1.000
-// about a midpoint of -0.019, -0.018, -0.018 (time means -0.017, -0.016, -0.015; the cylinder sits
-// 0.005 below the channel's axis, and on the axis the lift stays at 1e-9, test_bodies.cpp). The
-// swing moves little from D/32 to D/64; the offset, which keeps the maximum below 0.99, neither;
-// the staircase gives the same (-0.019 and -0.018 at D/16 and D/32, half swings 0.976, 0.990). The
-// Shortley–Weller wall stencil in place of Gibou's symmetric one lowers the maximum lift (0.910
-// against 0.952 at D/16) and raises the 2D-1 drag error (0.12 % against 0.07 %). OpenFOAM
-// (pimpleFoam, backward, body-fitted O-grid, dt = 0.00025; eulerian/bench/openfoam_dfg2d2.py)
-// puts the midpoint at the same place, -0.017 on 26k, 41k, 59k and 80k cells: the offset is not
-// particular to this scheme. Its swing does not settle on those meshes: Cl_max 0.963, 0.984,
-// 0.995, 1.002 (the last three from the approach to the limit cycle after starting from a coarser
-// case's fields, --map-from), rising at order 1.5-2 in the cell size, at a step fixed while the
-// Courant number grows; much of that rise is the step's: on 59k cells dt = 0.000125 lowers Cl_max
-// from 0.995 to about 0.979 (minimum -1.028 to -1.014), where this solver's maximum moves by less
-// than 0.1 % with its step. So OpenFOAM cannot say where the maximum converges.
-// This solver's two sequences extrapolate to about 0.987 (staircase 0.9570, 0.9719, 0.9795 at
-// D/16, D/32, D/64: order 0.97; cut cells: above), so which side of 0.99 the maximum lies on is
-// not settled by either code.
+// and Cl_max 0.977 (staircase 3.2338, 0.972), so the shedding scenes keep the staircase.
+// On 2D-2 the staircase converges to the high-precision values of FEATFLOW (Q2/P1 finite
+// elements, level 6, dt = 1/1600; validation/reference/cylinder_dfg_benchmark.csv): at D/16,
+// D/32, D/64 Cd_max is +0.83, +0.20, 0.002 % off 3.22739, St -0.36, -0.16, -0.03 % off 0.30184,
+// Cl_max -3.0, -1.49, -0.72 % off 0.98658 and Cl_min 2.5, 1.3, 0.68 % short of -1.02129, the lift
+// at first order; Richardson's extrapolation of the three levels lands within 0.15 % of each
+// (Cd_max 3.2246, Cl_max 0.9877, Cl_min -1.0218, St 0.3023). The lift swings about a midpoint of
+// -0.0193, -0.0180, -0.0174 (FEATFLOW -0.0174; the cylinder sits 0.005 below the channel's axis,
+// and on the axis the lift stays at 1e-9, test_bodies.cpp) with half-swings 0.9763, 0.9899, 0.9970
+// (FEATFLOW 1.0039), so the converged maximum, about 0.987, lies below the 1996 band [0.99, 1.01]
+// that the 2D-2 scene's lift check asks for. The lift's error is made near the body: D/64 only in
+// [0.12, 0.30] x [0.12, 0.28] and D/32 elsewhere gives 0.982 (cut cells); the time step, the force
+// box, the grid upstream and in the far wake, a channel twice as long
+// (+0.07 % at D/16) and the averaging window each move it by less than 0.1 %. The Shortley–Weller
+// wall stencil in place of Gibou's symmetric one lowers it (0.910 against 0.952 at D/16) and raises
+// the 2D-1 drag error (0.12 % against 0.07 %). OpenFOAM (pimpleFoam, backward, PISO, body-fitted
+// O-grid; eulerian/bench/openfoam_dfg2d2.py) puts the midpoint at -0.017 on 26k to 80k cells too,
+// but its maximum moves with its step (59k cells: 0.995 at dt = 0.00025, about 0.979 at 0.000125):
+// its 0.993 at dt = 0.00025 on 22.5k cells, inside the band, is not converged.
 //
 // References: Harlow & Welch 1965, Phys. Fluids 8:2182; Kim & Moin 1985, J. Comput. Phys. 59:308;
 // Brown, Cortez & Minion 2001, J. Comput. Phys. 168:464; Verstappen & Veldman 2003, J. Comput.

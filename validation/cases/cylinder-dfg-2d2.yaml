@@ -12,10 +12,10 @@ time: {end: 8.0, cfl: 0.5}
 output: {interval: 2.0}
 monitor: {forces: [cylinder], statistics_from: 5.0}
 reference:
-  source: Schäfer & Turek (1996), Notes Numer. Fluid Mech. 52:547-566 (the bands accepted there; the reference values are their midpoints)
+  source: Schäfer & Turek (1996), Notes Numer. Fluid Mech. 52:547-566 (the bands accepted there); values of FEATFLOW's 2014 reference computation (Q2/P1 finite elements, level 6, dt = 1/1600; level 5 agrees to 0.04 %), validation/reference/cylinder_dfg_benchmark.csv
   velocity: 1.0
   length: 0.1
-  values: {drag_coefficient_max: 3.23, lift_coefficient_max: 1.0, strouhal_number: 0.3}
+  values: {drag_coefficient_max: 3.22739, drag_coefficient_min: 3.16426, lift_coefficient_max: 0.98658, lift_coefficient_min: -1.02129, strouhal_number: 0.30184}
 solvers:
   eulerian:
     levels: [{spacing: 0.00625}, {spacing: 0.003125}, {spacing: 0.0015625}]
@@ -33,7 +33,19 @@ checks:
     above: 0.99
     below: 1.01
     about: maximum lift coefficient inside the band [0.99, 1.01] (D/32)
-    open: "issue 7: 0.957, 0.972, 0.980 at D/16, D/32, D/64; at D/32 0.949-0.978 over the grids tried; cut cells 0.977, 0.981, 0.983 at D/32, D/48, D/64 (order 1.3 towards about 0.987)"
+    open: "issue 7: the 1996 band lies above the high-precision value 0.98658 (FEATFLOW level 6; level 5: 0.98620); measured 0.957, 0.972, 0.980 at D/16, D/32, D/64, converging to it (cut cells 0.977, 0.981, 0.983 at D/32, D/48, D/64)"
+  - metric: lift_coefficient_max
+    solver: eulerian
+    levels: [2]
+    above: 0.97671
+    below: 0.99645
+    about: maximum lift coefficient on the finest level within 1% (the half-width of the 1996 band) of FEATFLOW's 0.98658
+  - metric: lift_coefficient_min
+    solver: eulerian
+    levels: [2]
+    above: -1.03150
+    below: -1.01108
+    about: minimum lift coefficient on the finest level within 1% of FEATFLOW's -1.02129
   - metric: strouhal_number
     solver: eulerian
     above: 0.295
