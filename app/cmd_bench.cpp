@@ -20,6 +20,11 @@ Command add_bench(CLI::App& app) {
       ->check(CLI::Range(1, 100));
   bench->add_option("--out", *out, "output directory (default bench/)");
   bench->add_option("--set", o->overrides, "override a key of every scene");
+  bench
+      ->add_option("--ranks", o->ranks,
+                   "MPI ranks for each run of the eulerian and label solvers, through mpirun "
+                   "(default 1; the others run on one)")
+      ->check(CLI::Range(1, 4096));
   bench->add_flag("--quick", o->quick, "only each solver's quick levels");
   bench->add_flag("!--no-figures", o->figures, "skip the figures");
   return [o, scenes, out] {

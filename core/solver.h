@@ -62,6 +62,9 @@ class Solver {
   virtual std::string_view name() const = 0;
   virtual OptionSchema options() const { return {}; }
   virtual Support supports(const Scene& scene) const = 0;
+  // Whether a run of the scene can be spread over several MPI ranks (`parallax bench --ranks`
+  // gives more than one only to such runs).
+  virtual bool distributed(const Scene& scene) const { return false; }
   virtual std::vector<Term> terms(const Scene& scene) const = 0;
   virtual std::vector<StabilityBound> bounds(const Scene& scene, const Resolution& level) const = 0;
 

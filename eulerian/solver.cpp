@@ -78,6 +78,7 @@ class EulerianSolver : public Solver {
   std::string_view name() const override { return "eulerian"; }
   OptionSchema options() const override { return option_schema(); }
 
+  bool distributed(const Scene&) const override { return true; }
   Support supports(const Scene& scene) const override {
     if (scene.domain.has(BoundaryKind::free_surface)) {
       return Support::no("a free surface needs the volume-of-fluid layer, not built yet");

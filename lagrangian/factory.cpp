@@ -19,6 +19,7 @@ class SchemeSolver : public Solver {
   std::string_view name() const override { return "lagrangian"; }
   OptionSchema options() const override { return schema(); }
   Support supports(const Scene& s) const override { return pick(s).supports(s); }
+  bool distributed(const Scene& s) const override { return pick(s).distributed(s); }
   std::vector<Term> terms(const Scene& s) const override { return pick(s).terms(s); }
   std::vector<StabilityBound> bounds(const Scene& s, const Resolution& l) const override {
     return pick(s).bounds(s, l);

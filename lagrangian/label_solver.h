@@ -27,6 +27,7 @@ class LabelSolver : public Solver {
 
   OptionSchema options() const override;
   Support supports(const Scene& scene) const override;
+  bool distributed(const Scene&) const override { return true; }
   std::vector<Term> terms(const Scene& scene) const override;
   std::vector<StabilityBound> bounds(const Scene& scene, const Resolution& level) const override;
 

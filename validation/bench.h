@@ -21,6 +21,7 @@ struct BenchOptions {
   std::filesystem::path out = "bench";
   std::vector<std::string> overrides;  // --set, applied to every scene
   int sample_grid = 16;
+  int ranks = 1;  // MPI ranks for each run of a solver that can spread one (Solver::distributed)
 };
 
 struct BenchRow {

@@ -45,7 +45,7 @@ void write_bench_csv(const std::filesystem::path& file, const std::vector<BenchR
   const auto errors = union_keys(rows, [](const BenchRow& r) { return r.summary.errors; });
   const auto diffs = union_keys(rows, [](const BenchRow& r) { return r.differences; });
   std::ofstream out(file);
-  out << "scene,solver,level,resolution,unknowns,h,steps,repeats,wall_median_s,wall_spread,"
+  out << "scene,solver,level,resolution,unknowns,h,steps,ranks,repeats,wall_median_s,wall_spread,"
          "wall_min_s,wall_max_s,peak_memory_mb,status,message,run_dir";
   for (const auto& m : metrics) out << ",metric:" << m;
   for (const auto& e : errors) out << ",error:" << e;
@@ -57,11 +57,12 @@ void write_bench_csv(const std::filesystem::path& file, const std::vector<BenchR
                               ? std::pair<double, double>{NAN, NAN}
                               : std::pair{*std::min_element(r.walls.begin(), r.walls.end()),
                                           *std::max_element(r.walls.begin(), r.walls.end())};
-    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.scene, r.solver,
+    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.scene, r.solver,
                        r.level, resolution_text(s.resolution), s.resolution.unknowns,
-                       number(s.resolution.h), s.steps, r.walls.size(), number(r.wall_median()),
-                       number(r.wall_spread()), number(lo), number(hi), number(r.memory_median()),
-                       s.status, csv_cell(s.message), csv_cell(r.dir.string()));
+                       number(s.resolution.h), s.steps, s.mpi_ranks, r.walls.size(),
+                       number(r.wall_median()), number(r.wall_spread()), number(lo), number(hi),
+                       number(r.memory_median()), s.status, csv_cell(s.message),
+                       csv_cell(r.dir.string()));
     for (const auto& m : metrics) out << "," << (s.metrics.count(m) ? number(s.metrics.at(m)) : "");
     for (const auto& e : errors) out << "," << (s.errors.count(e) ? number(s.errors.at(e)) : "");
     for (const auto& d : diffs)
@@ -81,7 +82,7 @@ std::string bench_table(const std::vector<BenchRow>& rows) {
     }
     const auto errs = union_keys(mine, [](const BenchRow& r) { return error_metrics(r.summary); });
     const auto diffs = union_keys(mine, [](const BenchRow& r) { return r.differences; });
-    std::vector<std::string> head = {"solver",          "level",  "resolution", "steps",
+    std::vector<std::string> head = {"solver",          "level",  "resolution", "steps", "ranks",
                                      "wall s (median)", "spread", "memory MB",  "status"};
     for (const auto& e : errs) head.push_back(e);
     for (const auto& d : diffs) head.push_back("L2 vs " + d);
@@ -92,6 +93,7 @@ std::string bench_table(const std::vector<BenchRow>& rows) {
                                        std::to_string(r.level),
                                        resolution_text(s.resolution),
                                        std::to_string(s.steps),
+                                       std::to_string(s.mpi_ranks),
                                        fmt::format("{:.4g}", r.wall_median()),
                                        fmt::format("{:.0f}%", 100 * r.wall_spread()),
                                        fmt::format("{:.0f}", r.memory_median()),

@@ -2,8 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <stdexcept>
+
+#include "core/errors.h"
+#include "core/parallel.h"
 
 namespace parallax {
 
@@ -35,19 +40,44 @@ std::string arguments(const ChildRun& r) {
   return cmd;
 }
 
+std::string launcher(const ChildRun& r) {
+  return r.ranks > 1 ? mpirun_prefix(r.ranks) : "";
+}
+
 }  // namespace
 
+std::string mpirun_prefix(int ranks) {
+  std::string unset;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry(*e);
+    const std::string name = entry.substr(0, entry.find('='));
+    for (const char* prefix : {"OMPI_", "PMIX_", "OPAL_"}) {
+      if (name.rfind(prefix, 0) == 0) unset += " -u " + shell_quote(name);
+    }
+  }
+  return fmt::format("env{} mpirun -n {} --oversubscribe{} ", unset, ranks,
+                     geteuid() == 0 ? " --allow-run-as-root" : "");
+}
+
 std::string run_command(const ChildRun& r) {
-  return "parallax " + arguments(r);
+  return (r.ranks > 1 ? fmt::format("mpirun -n {} ", r.ranks) : "") + "parallax " + arguments(r);
 }
 
 Summary run_child(const ChildRun& r) {
+  if (ranks() > 1) {
+    throw InputError(fmt::format(
+        "{}: parallax bench and report start each run as a process of their own and do not run "
+        "under mpirun ({} ranks here); start them without it (bench --ranks N runs each level on "
+        "N ranks)",
+        r.scene_file, ranks()));
+  }
   const auto self = std::filesystem::read_symlink("/proc/self/exe");
   const auto log = r.dir.parent_path() / (r.dir.filename().string() + ".log");
   std::filesystem::create_directories(r.dir);
   std::filesystem::remove(r.dir / "summary.json");
-  const std::string cmd = fmt::format("{} {} --quiet > {} 2>&1", shell_quote(self.string()),
-                                      arguments(r), shell_quote(log.string()));
+  const std::string cmd =
+      fmt::format("{}{} {} --quiet > {} 2>&1", launcher(r), shell_quote(self.string()),
+                  arguments(r), shell_quote(log.string()));
   // The child's own summary.json says how it ended; a missing one is reported below.
   if (std::system(cmd.c_str()) == -1) throw std::runtime_error("cannot start " + self.string());
   if (!std::filesystem::exists(r.dir / "summary.json")) {

@@ -15,11 +15,17 @@ struct ChildRun {
   std::filesystem::path dir;
   std::vector<std::string> overrides;
   std::vector<std::string> extra;  // further `parallax run` arguments, e.g. "--sample-grid 16"
+  int ranks = 1;                   // more than one: started through mpirun
 };
 
 // The summary the child wrote, or a "failed" summary saying where its log is.
 Summary run_child(const ChildRun& run);
 std::string run_command(const ChildRun& run);  // the command line, as a user would type it
+// "env -u ... mpirun -n N --oversubscribe [--allow-run-as-root] ": the start of a command that runs
+// on N ranks from this process. An MPI singleton's OpenMPI and PMIx variables would make a nested
+// mpirun attach to it and exit without starting anything, so the prefix removes them; as root
+// OpenMPI asks for --allow-run-as-root.
+std::string mpirun_prefix(int ranks);
 // A word for /bin/sh: unchanged when it holds only safe characters, else single-quoted.
 std::string shell_quote(const std::string& word);
 

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/summary.h"
+#include "validation/child_run.h"
 
 namespace parallax {
 namespace {
@@ -21,8 +22,8 @@ struct Result {
   std::string output;
 };
 
-Result parallax(const std::string& args) {
-  const std::string cmd = std::string(PARALLAX_BINARY) + " " + args + " 2>&1";
+Result shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   char buffer[4096];
@@ -30,6 +31,10 @@ Result parallax(const std::string& args) {
   const int status = pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+Result parallax(const std::string& args) {
+  return shell(std::string(PARALLAX_BINARY) + " " + args);
 }
 
 std::string scene(const std::string& name) {
@@ -122,6 +127,33 @@ TEST(Cli, InterruptedRunKeepsItsWorkAndRestarts) {
   const Summary t = read_summary(dir / "summary.json");
   EXPECT_EQ(t.steps, s.steps + 5);
   EXPECT_NE(t.message.find("stopped after step"), std::string::npos);
+}
+
+// bench --ranks N spreads each run of a distributed solver over N ranks through mpirun, and keeps
+// the others on one; bench itself under mpirun is refused with a message instead of a crash.
+TEST(Cli, BenchRunsDistributedSolversOnTheRanksAskedFor) {
+  const auto dir = fresh("bench_ranks");
+  const Result r = parallax("bench " + scene("taylor-green-2d") +
+                            " --solvers eulerian,exact --levels 0 --repeat 1 --ranks 2 "
+                            "--no-figures --set time.end=0.05 --out " +
+                            dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const Summary eulerian = read_summary(dir / "taylor-green-2d/eulerian-L0/r0/summary.json");
+  const Summary exact = read_summary(dir / "taylor-green-2d/exact-L0/r0/summary.json");
+  EXPECT_EQ(eulerian.status, "ok") << eulerian.message;
+  EXPECT_EQ(eulerian.mpi_ranks, 2);
+  EXPECT_EQ(exact.mpi_ranks, 1);
+  std::ifstream csv(dir / "bench.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",ranks,"), std::string::npos) << header;
+
+  const Result nested =
+      shell(mpirun_prefix(2) + PARALLAX_BINARY + " bench " + scene("taylor-green-2d") +
+            " --solvers exact --levels 0 --repeat 1 --no-figures --out " +
+            (dir / "under_mpirun").string());
+  EXPECT_NE(nested.code, 0) << nested.output;
+  EXPECT_NE(nested.output.find("without it"), std::string::npos) << nested.output;
 }
 
 }  // namespace
