@@ -47,13 +47,13 @@
 // (FEATFLOW 1.0039), so the converged maximum, about 0.987, lies below the 1996 band [0.99, 1.01]
 // that the 2D-2 scene's lift check asks for. The lift's error is made near the body: D/64 only in
 // [0.12, 0.30] x [0.12, 0.28] and D/32 elsewhere gives 0.982 (cut cells); the time step, the force
-// box, the grid upstream and in the far wake, a channel twice as long
-// (+0.07 % at D/16) and the averaging window each move it by less than 0.1 %. The Shortley–Weller
-// wall stencil in place of Gibou's symmetric one lowers it (0.910 against 0.952 at D/16) and raises
-// the 2D-1 drag error (0.12 % against 0.07 %). OpenFOAM (pimpleFoam, backward, PISO, body-fitted
-// O-grid; eulerian/bench/openfoam_dfg2d2.py) puts the midpoint at -0.017 on 26k to 80k cells too,
-// but its maximum moves with its step (59k cells: 0.995 at dt = 0.00025, about 0.979 at 0.000125):
-// its 0.993 at dt = 0.00025 on 22.5k cells, inside the band, is not converged.
+// box, the grid upstream and in the far wake, a channel twice as long (+0.07 % at D/16) and the
+// averaging window each move it by less than 0.1 %. The Shortley–Weller wall stencil in place of
+// Gibou's symmetric one lowers it (0.910 against 0.952 at D/16) and raises the 2D-1 drag error
+// (0.12 % against 0.07 %). OpenFOAM (pimpleFoam, backward, PISO, body-fitted O-grid;
+// eulerian/bench/openfoam_dfg2d2.py) puts the midpoint at -0.017 on 26k to 80k cells too, but its
+// maximum moves with its step (59k cells: 0.995 at dt = 0.00025, about 0.979 at 0.000125): its
+// 0.993 at dt = 0.00025 on 22.5k cells, inside the band, is not converged.
 //
 // References: Harlow & Welch 1965, Phys. Fluids 8:2182; Kim & Moin 1985, J. Comput. Phys. 59:308;
 // Brown, Cortez & Minion 2001, J. Comput. Phys. 168:464; Verstappen & Veldman 2003, J. Comput.

@@ -104,6 +104,7 @@ int run_bench(const std::vector<std::string>& scene_files, const BenchOptions& o
         fmt::print("{}: {} skipped: {}\n", scene.name, name, support.reason);
         continue;
       }
+      const int run_ranks = solver->distributed(scene) ? o.ranks : 1;
       for (int level : levels_to_run(scene, name, o)) {
         BenchRow row;
         row.scene = scene.name, row.solver = name, row.level = level;
@@ -113,7 +114,7 @@ int run_bench(const std::vector<std::string>& scene_files, const BenchOptions& o
           fmt::print("{}: {} level {} run {}/{} ...\n", scene.name, name, level, k + 1, o.repeat);
           std::fflush(stdout);
           ChildRun child{file, name, level, dir, o.overrides, {"--no-fields"}};
-          child.ranks = solver->distributed(scene) ? o.ranks : 1;
+          child.ranks = run_ranks;
           if (k == 0) child.extra.push_back(fmt::format("--sample-grid {}", o.sample_grid));
           const Summary s = run_child(child);
           if (k == 0) row.summary = s, row.dir = dir;

@@ -40,10 +40,6 @@ std::string arguments(const ChildRun& r) {
   return cmd;
 }
 
-std::string launcher(const ChildRun& r) {
-  return r.ranks > 1 ? mpirun_prefix(r.ranks) : "";
-}
-
 }  // namespace
 
 std::string mpirun_prefix(int ranks) {
@@ -76,8 +72,8 @@ Summary run_child(const ChildRun& r) {
   std::filesystem::create_directories(r.dir);
   std::filesystem::remove(r.dir / "summary.json");
   const std::string cmd =
-      fmt::format("{}{} {} --quiet > {} 2>&1", launcher(r), shell_quote(self.string()),
-                  arguments(r), shell_quote(log.string()));
+      fmt::format("{}{} {} --quiet > {} 2>&1", r.ranks > 1 ? mpirun_prefix(r.ranks) : "",
+                  shell_quote(self.string()), arguments(r), shell_quote(log.string()));
   // The child's own summary.json says how it ended; a missing one is reported below.
   if (std::system(cmd.c_str()) == -1) throw std::runtime_error("cannot start " + self.string());
   if (!std::filesystem::exists(r.dir / "summary.json")) {
