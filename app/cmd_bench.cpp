@@ -12,7 +12,8 @@ Command add_bench(CLI::App& app) {
   CLI::App* bench = app.add_subcommand(
       "bench",
       "Run every solver that supports the scenes over their levels, repeated; writes "
-      "bench.csv, a table and figures (error against wall time, time series)");
+      "bench.csv, a table and figures (error against wall time, time series); exit 2 when a "
+      "run failed or stopped unstable where the scene does not expect it");
   bench->add_option("scenes", *scenes, "scene files")->required();
   bench->add_option("--solvers", o->solvers, "only these solvers")->delimiter(',');
   bench->add_option("--levels", o->levels, "only these level indices")->delimiter(',');

@@ -44,11 +44,6 @@ int execute(const RunArgs& a) {
     scene = load_scene_file(a.scene, a.overrides);
   }
   auto solver = make_solver(solver_name);
-  const Support support = solver->supports(scene);
-  if (!support.ok) {
-    throw InputError(fmt::format("{}: the {} solver does not support scene '{}': {}", scene.file,
-                                 solver_name, scene.name, support.reason));
-  }
   if (dir.empty()) dir = default_run_dir(scene, solver_name, level);
   RunOptions options;
   options.level = level;
@@ -68,8 +63,11 @@ int execute(const RunArgs& a) {
   const RunResult result = run(scene, *solver, options);
   if (samples) samples->write(result.dir / "samples.csv");
   if (a.spectrum > 0 && result.summary.status == "ok") {
-    write_spectrum(result.dir / "spectrum.csv", energy_spectrum(scene, *solver, a.spectrum),
-                   result.summary.time);
+    const ParsevalCheck parseval =
+        write_spectrum(result.dir / "spectrum.csv", energy_spectrum(scene, *solver, a.spectrum),
+                       result.summary.time);
+    if (is_root() && !parseval.ok)
+      fmt::print(stderr, "warning: spectrum.csv: {}\n", parseval.message);
   }
   if (is_root()) {
     const Summary& s = result.summary;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "app/commands.h"
 #include "core/errors.h"
@@ -28,6 +29,15 @@ double spectral_slope(const Table& t) {
   return n >= 2 ? (n * sxy - sx * sy) / (n * sxx - sx * sx) : NAN;
 }
 
+// The Parseval line that `run --spectrum` wrote into the header (validation/spectrum.h).
+std::string parseval_line(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  for (std::string line; std::getline(in, line) && line.starts_with("#");) {
+    if (line.find("Parseval") != std::string::npos) return line.substr(2);
+  }
+  return "Parseval: not recorded (a spectrum.csv written before the run-time check)";
+}
+
 int execute(const std::vector<std::string>& runs, const std::string& out) {
   std::vector<std::string> args = {out};
   for (const auto& run : runs) {
@@ -40,8 +50,10 @@ int execute(const std::vector<std::string>& runs, const std::string& out) {
     double total = 0.0;
     for (double e : t.column("E")) total += e;
     fmt::print(
-        "{:<40} {} level {} at t = {:.4g} s: energy {:.5g} m^2/s^2 in {} shells, slope {:.2f}\n",
-        run, s.solver, s.level, s.time, total, t.rows.size(), spectral_slope(t));
+        "{:<40} {} level {} at t = {:.4g} s: energy {:.5g} m^2/s^2 in {} shells (k > 0), slope "
+        "{:.2f}\n  {}\n",
+        run, s.solver, s.level, s.time, total, t.rows.size(), spectral_slope(t),
+        parseval_line(csv));
     args.push_back(run);
   }
   return draw_figures("spectra_figure.py", args) ? 0 : 2;

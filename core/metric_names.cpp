@@ -34,7 +34,16 @@ const std::vector<std::string>& metric_names() {
       "drag_coefficient_surface", "lift_coefficient_surface", "force_balance_difference",
       "drag_coefficient_change", "drag_coefficient_surface_max", "lift_coefficient_surface_max",
       // eulerian bodies: the low ends of the drag and lift swings of a shedding wake
-      "drag_coefficient_min", "lift_coefficient_min"};
+      "drag_coefficient_min", "lift_coefficient_min",
+      // a solver's own estimator of a shared quantity (the shared one is computed in
+      // validation/run_metrics.cpp): the Eulerian face-volume and the label solver's mass-weighted
+      // L2 velocity error, the label solver's Fourier-mode fit of the surface's phase speed, and
+      // the energy decay of the solver's own kinetic energy (monitor.csv)
+      "velocity_error_l2_native", "phase_speed_error_native", "kinetic_energy_decay_error_native",
+      "kinetic_energy_decay_rate_native",
+      // cross checks: two solvers' velocity sampled on one grid, the largest relative L2
+      // difference over the output times they share
+      "velocity_difference_l2"};
   return names;
 }
 

@@ -99,19 +99,6 @@ std::optional<double> fixed_dt(const Scene& scene, const Resolution& level) {
   return level.dt ? level.dt : scene.time.dt;
 }
 
-void refuse_unstable_dt(const Scene& scene, const Solver& solver, double dt) {
-  const double bound = solver.stable_dt();
-  if (dt <= bound * (1.0 + 1e-9)) return;
-  std::string limits;
-  for (const auto& b : solver.bounds(scene, scene.level(std::string(solver.name()), 0))) {
-    limits += fmt::format("; {} {:.4g} s ({})", b.name, b.dt, b.formula);
-  }
-  throw InputError(
-      fmt::format("{}: the time step dt = {:.4g} s exceeds the {} solver's stable step "
-                  "{:.4g} s{}",
-                  scene.file, dt, solver.name(), bound, limits));
-}
-
 // One agreement per step across ranks: stop (signal) and checkpoint-now (wall clock).
 std::pair<bool, bool> agree(bool stop, bool checkpoint_now) {
   if (ranks() == 1) return {stop, checkpoint_now};
@@ -125,6 +112,48 @@ std::pair<bool, bool> agree(bool stop, bool checkpoint_now) {
 void install_signal_handlers() {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+}
+
+void check_startable(const Scene& scene, const Solver& solver, int level) {
+  const Support support = solver.supports(scene);
+  if (!support.ok) {
+    throw InputError(fmt::format("{}: the {} solver does not support scene '{}': {}", scene.file,
+                                 solver.name(), scene.name, support.reason));
+  }
+  const Resolution& resolution = scene.level(std::string(solver.name()), level);
+  const Support accepted = solver.accepts(scene, resolution);
+  if (!accepted.ok) {
+    throw InputError(fmt::format("{}: the {} solver refuses level {}: {}", scene.file,
+                                 solver.name(), level, accepted.reason));
+  }
+}
+
+void check_fixed_dt(const Scene& scene, const Solver& solver, const Resolution& level) {
+  const auto dt = fixed_dt(scene, level);
+  if (!dt) return;
+  const double bound = solver.stable_dt();
+  if (*dt <= bound * (1.0 + 1e-9)) return;
+  std::string limits;
+  for (const auto& b : solver.bounds(scene, level)) {
+    limits += fmt::format("; {} {:.4g} s ({})", b.name, b.dt, b.formula);
+  }
+  throw InputError(
+      fmt::format("{}: the time step dt = {:.4g} s exceeds the {} solver's stable step "
+                  "{:.4g} s{}",
+                  scene.file, *dt, solver.name(), bound, limits));
+}
+
+std::optional<std::string> run_refusal(const Scene& scene, Solver& solver, int level) {
+  try {
+    check_startable(scene, solver, level);
+    const Resolution& resolution = scene.level(std::string(solver.name()), level);
+    if (!fixed_dt(scene, resolution)) return std::nullopt;
+    solver.start(scene, resolution);
+    check_fixed_dt(scene, solver, resolution);
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::nullopt;
 }
 
 std::filesystem::path default_run_dir(const Scene& scene, const std::string& solver, int level) {
@@ -181,12 +210,15 @@ void RunLoop::begin() {
   state_.output = Schedule(scene_.output.interval, end);
   state_.checkpoint = Schedule(scene_.output.checkpoint_interval, end);
   state_.monitor = Schedule(scene_.monitor.interval.value_or(end / 1000.0), end);
+  // Everything that can refuse the run comes before anything is written.
+  check_startable(scene_, solver_, opt_.level);
   const Resolution& level = scene_.level(std::string(solver_.name()), opt_.level);
+  solver_.start(scene_, level);
+  check_fixed_dt(scene_, solver_, level);
+  dt_fixed_ = fixed_dt(scene_, level);
+  if (opt_.header && is_root()) print_run_header(scene_, solver_, level, opt_.level, dir_);
   if (is_root()) std::filesystem::create_directories(dir_);
   MPI_Barrier(world());
-  solver_.start(scene_, level);
-  dt_fixed_ = fixed_dt(scene_, level);
-  if (dt_fixed_) refuse_unstable_dt(scene_, solver_, *dt_fixed_);
   if (opt_.restart) {
     const Checkpoint c = Checkpoint::open(dir_ / "checkpoint.h5");
     restore_loop(c, state_);
@@ -300,10 +332,6 @@ void RunLoop::stopped(Progress& progress, const std::string& status, const std::
 }
 
 RunResult RunLoop::execute() {
-  if (opt_.header && is_root()) {
-    print_run_header(scene_, solver_, scene_.level(std::string(solver_.name()), opt_.level),
-                     opt_.level, dir_);
-  }
   begin();
   Progress progress(state_.t, scene_.time.end, opt_.progress && is_root());
   const double end = scene_.time.end;

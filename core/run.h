@@ -41,7 +41,19 @@ struct RunResult {
 // The default output directory: runs/<scene>/<solver>-L<level>.
 std::filesystem::path default_run_dir(const Scene& scene, const std::string& solver, int level);
 
+// Runs the scene; InputError (nothing written) when check_startable or check_fixed_dt refuses it.
 RunResult run(const Scene& scene, Solver& solver, const RunOptions& options);
+
+// What a run checks before it creates anything. check_startable: the solver supports the scene,
+// the level exists and the solver accepts it (Solver::accepts). check_fixed_dt, on a solver
+// started at the level: a fixed time step (the level's dt, else time.dt) is within the solver's
+// stable step. Each throws InputError with the message `parallax run` exits with.
+void check_startable(const Scene& scene, const Solver& solver, int level);
+void check_fixed_dt(const Scene& scene, const Solver& solver, const Resolution& level);
+
+// The message `parallax run` would refuse the level with, or nothing when it would step: the same
+// two checks, the solver started (which may itself refuse) only when the level has a fixed step.
+std::optional<std::string> run_refusal(const Scene& scene, Solver& solver, int level);
 
 // Reads the scene text, solver name and level stored in a run directory's checkpoint, so that
 // `parallax run --restart DIR` can rebuild them. `overrides` apply to the stored scene.

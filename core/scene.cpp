@@ -27,6 +27,11 @@ const char* boundary_kind_name(BoundaryKind k) {
   return names[static_cast<int>(k)];
 }
 
+const char* check_kind_name(CheckKind kind) {
+  static const char* names[] = {"reference", "cross", "residual", "health", "benchmark"};
+  return names[static_cast<int>(kind)];
+}
+
 const char* initial_name(const InitialState& s) {
   static const char* names[] = {"rest",       "taylor_green", "gerstner",
                                 "poiseuille", "hydrostatic",  "column"};
@@ -139,6 +144,7 @@ Scene parse_scene(const std::string& text, const std::string& file_label_text,
     throw InputError(
         fmt::format("{}: a scene is a YAML map (name, fluid, domain, time, ...)", file_label_text));
   }
+  require_unique_keys(document, file_label_text);
   for (const auto& o : overrides) apply_override(document, o, source);
   Scene scene = read_scene(YamlNode(document, "", &source), schemas);
   YAML::Emitter resolved;

@@ -134,12 +134,26 @@ struct Reference {
 };
 
 // A pass/fail criterion on a metric, applied by the report and the validation tests.
+// What a check judges (the report shows the kinds apart; validation counts the first two):
+// against analytic or published data; one solver against another on the same scene; a solver's own
+// constraint (divergence, J, the Cauchy invariant); the run's health (a steady state reached,
+// particles kept, two force measurements agreeing); machine-dependent throughput, reported and
+// never failing.
+enum class CheckKind { reference, cross, residual, health, benchmark };
+const char* check_kind_name(CheckKind kind);
+
 struct Check {
   std::string metric;
-  std::vector<std::string> solvers;    // empty: every solver that reports the metric
+  std::vector<std::string> solvers;    // the solvers judged (at least one)
   std::vector<int> levels;             // empty: every level run
   std::optional<double> below, above;  // bounds on the metric itself
   std::optional<double> order;         // observed convergence order over the levels, at least this
+  CheckKind kind = CheckKind::reference;
+  // A cross check: the metric of each solver against this solver's on the same scene (relative
+  // difference), or for velocity_difference_l2 the sampled velocity fields compared point by
+  // point; at `against_level`, by default the finest level of that solver that was run.
+  std::string against;
+  std::optional<int> against_level;
   std::string about;
   // A target not met yet (the issue and the measured figure): the check is judged and shown as
   // missed, but a miss does not fail the report. A met open target is shown as met.
@@ -156,6 +170,9 @@ struct Resolution {
 struct SolverBlock {
   std::vector<Resolution> levels;
   int quick_levels = 1;  // how many levels the quick report and CI run (0: none)
+  // How the solver's runs of this scene end: "ok", or "unstable" where the scene documents that
+  // the method stops before the end time (a measured result, not a failure).
+  std::string expect = "ok";
   Options options;
 };
 

@@ -105,6 +105,18 @@ void check_rules(const YamlNode& root, const Scene& s) {
         }
       }
     }
+    if (const std::string& b = s.checks[i].against; !b.empty()) {
+      const SolverBlock* block = s.solver(b);
+      if (!block || block->levels.empty()) {
+        items[i].fail(fmt::format(
+            "the check compares with solver '{}', which has no levels in this scene", b));
+      }
+      const auto level = s.checks[i].against_level;
+      if (level && (*level < 0 || *level >= static_cast<int>(block->levels.size()))) {
+        items[i].fail(fmt::format("'against_level' {} of '{}': it has {} levels", *level, b,
+                                  block->levels.size()));
+      }
+    }
     if (s.checks[i].order && s.checks[i].levels.size() == 1) {
       items[i].fail("an order check needs at least two levels");
     }

@@ -1,6 +1,8 @@
 // The scene's reference values, pass/fail checks and per-solver numerics (levels and options).
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "core/metric_names.h"
 #include "core/scene_parse.h"
 
@@ -84,7 +86,7 @@ Resolution level(const YamlNode& node, const Domain& d) {
 }
 
 SolverBlock solver_block(const YamlNode& node, const Domain& d, const OptionSchema& schema) {
-  std::vector<std::string> allowed = {"levels", "quick_levels"};
+  std::vector<std::string> allowed = {"levels", "quick_levels", "expect"};
   for (const auto& spec : schema) allowed.push_back(spec.key);
   node.only_keys(allowed);
   SolverBlock block;
@@ -107,6 +109,7 @@ SolverBlock solver_block(const YamlNode& node, const Domain& d, const OptionSche
     }
     block.quick_levels = static_cast<int>(n);
   }
+  if (const auto e = node.get("expect")) block.expect = e->choice({"ok", "unstable"});
   return block;
 }
 
@@ -139,12 +142,40 @@ std::vector<Check> checks(const YamlNode& node, const SolverSchemas& schemas) {
   std::vector<Check> out;
   for (const auto& item : node.elements()) {
     item.only_keys({"metric", "solver", "solvers", "level", "levels", "below", "above", "order",
-                    "about", "open"});
+                    "about", "open", "kind", "against", "against_level"});
     Check c;
     c.metric = metric(item.require("metric"));
     if (const auto s = item.get("solver")) c.solvers.push_back(solver_name(*s, s->text(), schemas));
     if (const auto s = item.get("solvers")) {
       for (const auto& e : s->elements()) c.solvers.push_back(solver_name(e, e.text(), schemas));
+    }
+    if (c.solvers.empty()) item.fail("a check names the solver it judges ('solver' or 'solvers')");
+    if (const auto k = item.get("kind")) {
+      const std::string kind = k->choice({"reference", "cross", "residual", "health", "benchmark"});
+      for (int i = 0; i <= static_cast<int>(CheckKind::benchmark); ++i) {
+        if (kind == check_kind_name(static_cast<CheckKind>(i))) c.kind = static_cast<CheckKind>(i);
+      }
+    }
+    if (const auto a = item.get("against")) {
+      c.against = solver_name(*a, a->text(), schemas);
+      if (item.has("kind") && c.kind != CheckKind::cross) {
+        item.require("kind").fail("a check with 'against' is of kind 'cross'");
+      }
+      c.kind = CheckKind::cross;
+      if (item.has("order"))
+        item.require("order").fail("a cross check takes a bound, not an order");
+      if (std::find(c.solvers.begin(), c.solvers.end(), c.against) != c.solvers.end()) {
+        item.require("against").fail("a cross check compares a solver with another one");
+      }
+    } else if (c.kind == CheckKind::cross) {
+      item.require("kind").fail("a cross check names the solver it compares with ('against')");
+    } else if (c.metric == "velocity_difference_l2") {
+      item.require("metric").fail(
+          "velocity_difference_l2 compares two solvers: the check needs 'against'");
+    }
+    if (const auto l = item.get("against_level")) {
+      if (c.against.empty()) l->fail("'against_level' goes with 'against'");
+      c.against_level = static_cast<int>(l->integer());
     }
     if (const auto l = item.get("level")) c.levels.push_back(static_cast<int>(l->integer()));
     if (const auto l = item.get("levels")) {

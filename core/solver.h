@@ -65,6 +65,14 @@ class Solver {
   // Whether a run of the scene can be spread over several MPI ranks (`parallax bench --ranks`
   // gives more than one only to such runs).
   virtual bool distributed(const Scene& scene) const { return false; }
+  // Whether the solver takes the scene at this level (supports() being yes): no with the reason
+  // for a level it refuses before building anything, such as a Courant number its time scheme
+  // cannot hold. `parallax run` and `parallax info` both ask (core/run.h, check_startable).
+  virtual Support accepts(const Scene& scene, const Resolution& level) const {
+    return Support::yes();
+  }
+  // The terms built for the scene, read from the solver's components: those it built when started
+  // on this scene, else those it builds for the scene's first level.
   virtual std::vector<Term> terms(const Scene& scene) const = 0;
   virtual std::vector<StabilityBound> bounds(const Scene& scene, const Resolution& level) const = 0;
 

@@ -273,6 +273,30 @@ std::string YamlNode::text_or(const std::string& key, const std::string& fallbac
   return n && !n->is_null() ? n->text() : fallback;
 }
 
+void require_unique_keys(const YAML::Node& node, const std::string& label,
+                         const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      require_unique_keys(node[i], label, child_path(path, std::to_string(i)));
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Mark> seen;
+  for (const auto& entry : node) {
+    const std::string key = scalar_text(entry.first);
+    const std::string key_path = child_path(path, key);
+    const auto [first, inserted] = seen.emplace(key, entry.first.Mark());
+    if (!inserted) {
+      const YamlSource source{label, {}};
+      throw InputError(fmt::format(
+          "{}: duplicate key '{}' (first given at {}); a key is given once",
+          mark_where(source, entry.first.Mark()), key_path, mark_where(source, first->second)));
+    }
+    require_unique_keys(entry.second, label, key_path);
+  }
+}
+
 void apply_override(YAML::Node& root, const std::string& assignment, YamlSource& source) {
   const auto eq = assignment.find('=');
   const std::string label = "--set " + assignment;
@@ -286,6 +310,7 @@ void apply_override(YAML::Node& root, const std::string& assignment, YamlSource&
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}: the value is not valid YAML ({})", label, e.msg));
   }
+  require_unique_keys(value, label, key);
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string part; std::getline(ss, part, '.');) {

@@ -72,6 +72,13 @@ class YamlNode {
 // The closest of `candidates` to `word` by edit distance, or "" when none is close.
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
 
+// Fails on a key given twice in any map of `node` (recursively), naming the key's dotted path and
+// the line and column of both occurrences; `label` is what a location is relative to ("cavity.yaml"
+// or "--set a.b={...}"), `path` the dotted path of `node`. yaml-cpp keeps both entries, and a read
+// by key would silently take the first.
+void require_unique_keys(const YAML::Node& node, const std::string& label,
+                         const std::string& path = "");
+
 // Applies "dotted.key=value" to a document (numbers in the path index sequences); the value is read
 // as YAML, so lists and maps work: --set domain.box=[[0,0],[2,1]]. Fails on a malformed override.
 void apply_override(YAML::Node& root, const std::string& assignment, YamlSource& source);

@@ -79,4 +79,8 @@ void Advection::load(const Checkpoint& c) {
   previous_dt_ = c.number("eulerian/advection_previous_dt");
 }
 
+std::string Advection::describe() const {
+  return "div(u u), symmetry-preserving MAC fluxes, Adams–Bashforth 2";
+}
+
 }  // namespace parallax::eulerian

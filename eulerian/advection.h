@@ -10,6 +10,7 @@
 // energy exactly (up to the time integration), on uniform and stretched grids alike.
 // Time integration: second-order Adams–Bashforth with variable steps,
 //   N* = (1 + r/2) N^n - (r/2) N^{n-1},  r = dt_n / dt_{n-1}  (Euler for the first step).
+#include <string>
 #include <vector>
 
 #include "core/checkpoint.h"
@@ -28,6 +29,7 @@ class Advection {
   void add_explicit(const double* u_local, double dt, double* out, const double* w_local = nullptr);
   void save(Checkpoint& c) const;
   void load(const Checkpoint& c);
+  std::string describe() const;
 
  private:
   void evaluate(const double* u_local, const double* w_local, std::vector<double>& n) const;

@@ -127,7 +127,8 @@ class FaceRules {
 }  // namespace
 
 CutFluxes::CutFluxes(const std::vector<Body>& bodies, const Layout& layout,
-                     const BoundaryConditions& bc, double small_fraction) {
+                     const BoundaryConditions& bc, double small_fraction)
+    : merge_(small_fraction) {
   if (layout.dim() != 2) throw InputError("cut-cell fluxes are implemented in 2D only");
   // With no outflow the pressure is fixed by its mean over every cell, which the decoupled rows
   // of the cells inside the bodies would spoil: refused rather than handled.
@@ -364,6 +365,10 @@ void CutFluxes::correct(PetscVec phi, double dt, PetscVec u) const {
   PX_PETSC(MatMultTranspose(b_, phi, work_));
   PX_PETSC(VecPointwiseMult(work_, work_, inverse_volume_));
   PX_PETSC(VecAXPY(u, dt, work_));
+}
+
+std::string CutFluxes::describe() const {
+  return fmt::format("cut-cell fluxes (cells less open than {:g} merged)", merge_);
 }
 
 }  // namespace parallax::eulerian

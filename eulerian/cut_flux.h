@@ -26,6 +26,7 @@
 // took pressures 600 times the stagnation pressure and moved the 2D-1 drag by 0.3 %); it is merged
 // with a neighbour along its most open faces (on the same rank), the two sharing one flux balance
 // and one pressure. Needs an outflow side.
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -59,6 +60,7 @@ class CutFluxes {
   // phi of each merged small cell = its partner's (phi a global cell vector).
   void share_merged(PetscVec phi) const;
   long merged_cells() const;  // over all ranks
+  std::string describe() const;
 
  private:
   struct Term {
@@ -82,6 +84,7 @@ class CutFluxes {
   VecHandle inverse_volume_;           // 1 / W on free faces, 0 elsewhere (face DMDA global)
   VecHandle momentum_inverse_volume_;  // the same on the momentum faces only
   mutable VecHandle work_;
+  double merge_ = 0.0;
 };
 
 }  // namespace parallax::eulerian

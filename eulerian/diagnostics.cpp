@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/nan_max.h"
 #include "core/parallel.h"
 
 namespace parallax::eulerian {
@@ -81,7 +82,7 @@ double mean_current_error(const Layout& layout, PetscVec u_local, const Gerstner
   double worst = 0.0, scale = 0.0;
   for (int j = 0; j < y.n(); ++j) {
     const double exact = wave.mean_current(y.centre(j), t);
-    worst = std::max(worst, std::abs(rows[j] / (x.hi() - x.lo()) - exact));
+    worst = max_or_nan(worst, std::abs(rows[j] / (x.hi() - x.lo()) - exact));
     scale = std::max(scale, std::abs(exact));
   }
   return worst / scale;

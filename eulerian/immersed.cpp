@@ -1,5 +1,7 @@
 #include "eulerian/immersed.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -28,7 +30,8 @@ double crossing_fraction(const Vec& p, const Vec& q, const Body& body) {
   return std::clamp(s, 0.0, 1.0);
 }
 
-ImmersedBoundary::ImmersedBoundary(const std::vector<Body>& bodies, const Layout& layout) {
+ImmersedBoundary::ImmersedBoundary(const std::vector<Body>& bodies, const Layout& layout)
+    : bodies_(bodies.size()) {
   const int dim = layout.dim();
   const StaggeredMetrics metrics(layout);
   const Strides owned(layout.owned_faces()), ghost(layout.ghost_faces());
@@ -82,6 +85,10 @@ void ImmersedBoundary::add_stiffness_diagonal(double nu, double* diagonal) const
   for (const Link& l : links_)
     diagonal[l.owned] += nu * l.volume * l.coefficient * (1.0 / l.theta - 1.0);
   for (long s : solid_) diagonal[s] = 0.0;
+}
+
+std::string ImmersedBoundary::describe() const {
+  return fmt::format("{} fixed circle(s), sharp no-slip walls on the grid lines", bodies_);
 }
 
 }  // namespace parallax::eulerian

@@ -15,6 +15,7 @@
 // The pressure Poisson problem is solved over the whole box as without a body (Fadlun, Verzicco,
 // Orlandi & Mohd-Yusof 2000, J. Comput. Phys. 161:35); with zero velocity on the solid faces,
 // D u = 0 makes the body impermeable. Convection reads the solid faces' (zero) velocities.
+#include <string>
 #include <vector>
 
 #include "core/scene.h"
@@ -38,6 +39,8 @@ class ImmersedBoundary {
   // diag(-V L_cut) - diag(-V L) at every owned entry (added to the viscous diagonal), per unit nu.
   void add_stiffness_diagonal(double nu, double* diagonal) const;
 
+  std::string describe() const;
+
  private:
   struct Link {
     long owned, self, neighbour;  // owned entry of P; ghosted entries of P and N
@@ -47,6 +50,7 @@ class ImmersedBoundary {
   };
   std::vector<long> solid_;
   std::vector<Link> links_;
+  std::size_t bodies_ = 0;
 };
 
 // Whether x lies inside the circle or sphere (strictly).

@@ -13,10 +13,11 @@ OptionSchema option_schema() {
   return {
       {"pressure_solver",
        OptionKind::choice,
-       std::string("multigrid"),
+       std::string("auto"),
        "pressure Poisson solve: CG + matrix-free geometric multigrid, CG + PETSc PCMG, CG + "
-       "hypre BoomerAMG, or FFT (boxes periodic in every direction)",
-       {"multigrid", "pcmg", "boomeramg", "fft"}},
+       "hypre BoomerAMG, or FFT (boxes periodic in every direction); auto: multigrid, or "
+       "BoomerAMG on the assembled operator of cut_cells (the only one that takes it)",
+       {"auto", "multigrid", "pcmg", "boomeramg", "fft"}},
       {"divergence_tolerance",
        OptionKind::number,
        1e-11,
@@ -91,6 +92,7 @@ Settings Settings::from(const Options& o) {
               : p == "boomeramg" ? PoissonMethod::boomeramg
               : p == "pcmg"      ? PoissonMethod::pcmg
                                  : PoissonMethod::multigrid;
+  s.poisson_auto = p == "auto";
   s.divergence_tolerance = o.number("divergence_tolerance");
   s.viscous_tolerance = o.number("viscous_tolerance");
   s.rotational = o.text("pressure_update") == "rotational";

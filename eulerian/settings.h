@@ -14,6 +14,7 @@ OptionSchema option_schema();
 
 struct Settings {
   PoissonMethod poisson = PoissonMethod::multigrid;
+  bool poisson_auto = true;  // pressure_solver 'auto': multigrid, BoomerAMG with cut cells
   double divergence_tolerance = 1e-11;  // max of h |D u| / U after each projection
   double viscous_tolerance = 1e-10;     // relative residual of the Crank–Nicolson solve
   bool rotational = true;               // the rotational pressure update (- nu/2 D u*)

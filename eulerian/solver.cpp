@@ -7,6 +7,7 @@
 #include "core/analytic/gerstner.h"
 #include "core/checkpoint.h"
 #include "core/errors.h"
+#include "core/nan_max.h"
 #include "core/output.h"
 #include "core/scales.h"
 #include "eulerian/diagnostics.h"
@@ -64,10 +65,6 @@ CartesianGrid make_grid(const Scene& scene, const Resolution& level, const Setti
                                   scene.cells(level), beta);
 }
 
-std::string vector_text(const Vec& v, int dim) {
-  return fmt::format("({})", fmt::join(v.data(), v.data() + dim, ", "));
-}
-
 bool has_exact_error(const Scene& s) {
   return s.initial_as<TaylorGreenState>() || s.initial_as<GerstnerState>() ||
          s.initial_as<PoiseuilleState>();
@@ -101,6 +98,12 @@ class EulerianSolver : public Solver {
             fmt::format("stretching clusters cells at walls; axis {} is periodic", "xyz"[a]));
       }
     }
+    if (s.cut_cells && !scene.bodies.empty() && !s.poisson_auto &&
+        s.poisson != PoissonMethod::boomeramg) {
+      return Support::no(
+          "cut_cells assemble their own pressure operator, which only 'pressure_solver: "
+          "boomeramg' (or 'auto') solves");
+    }
     if (s.poisson == PoissonMethod::fft) {
       for (int a = 0; a < scene.domain.dim; ++a) {
         if (!scene.domain.periodic(a)) {
@@ -111,44 +114,13 @@ class EulerianSolver : public Solver {
     return Support::yes();
   }
 
+  // Read from the built components: this solver's when started on `scene`, else those a solver
+  // builds for the scene's first level (without taking a step).
   std::vector<Term> terms(const Scene& scene) const override {
-    const Settings s = Settings::from(scene_options(scene));
-    const bool cut = s.cut_cells && !scene.bodies.empty();
-    const char* poisson = cut                                     ? "CG + BoomerAMG (cut cells)"
-                          : s.poisson == PoissonMethod::fft       ? "FFTW"
-                          : s.poisson == PoissonMethod::boomeramg ? "CG + BoomerAMG"
-                          : s.poisson == PoissonMethod::pcmg      ? "CG + PETSc PCMG"
-                                                                  : "CG + geometric multigrid";
-    std::vector<Term> t = {
-        {"convection", "div(u u), symmetry-preserving MAC fluxes, Adams–Bashforth 2"},
-        {"pressure projection",
-         fmt::format("incremental, {} update; Poisson by {}, max h|div u|/U <= {:g}",
-                     s.rotational && scene.fluid.viscous() ? "rotational" : "standard", poisson,
-                     s.divergence_tolerance)}};
-    if (scene.fluid.viscous()) {
-      t.push_back({"viscous diffusion",
-                   fmt::format("Crank–Nicolson, nu = {:g} m^2/s", *scene.fluid.viscosity)});
-    }
-    if (scene.gravity) {
-      t.push_back(
-          {"gravity", fmt::format("g = {} m/s^2", vector_text(*scene.gravity, scene.domain.dim))});
-    }
-    if (!scene.bodies.empty()) {
-      t.push_back({"immersed bodies",
-                   fmt::format("{} fixed circle(s), sharp no-slip walls on the grid lines, {} "
-                               "fluxes; forces on {} by surface integral and momentum balance",
-                               scene.bodies.size(),
-                               cut ? fmt::format("cut-cell (merged below {:g})", s.cut_cell_merge)
-                                   : std::string("staircase"),
-                               scene.monitor.forces.empty()
-                                   ? std::string("none")
-                                   : fmt::format("{}", fmt::join(scene.monitor.forces, ", ")))});
-    }
-    if (scene.body_force) {
-      t.push_back({"body force",
-                   fmt::format("a = {} m/s^2", vector_text(*scene.body_force, scene.domain.dim))});
-    }
-    return t;
+    if (stepper_ && scene_ == &scene) return built_terms();
+    EulerianSolver probe;
+    probe.build(scene, scene.level("eulerian", 0));
+    return probe.built_terms();
   }
 
   std::vector<StabilityBound> bounds(const Scene& scene, const Resolution& level) const override {
@@ -165,41 +137,26 @@ class EulerianSolver : public Solver {
                          cfl, velocity_scale(scene))}};
   }
 
+  Support accepts(const Scene& scene, const Resolution& level) const override {
+    const double cfl = level.cfl.value_or(scene.time.cfl);
+    if (cfl <= max_courant) return Support::yes();
+    return Support::no(
+        fmt::format("{} = {:g} is above {:g}, the largest Courant number at which the eulerian "
+                    "solver's Adams–Bashforth convection stays stable (eulerian/solver.h)",
+                    level.cfl ? "the level's 'cfl'" : "'time.cfl'", cfl, max_courant));
+  }
+
   void start(const Scene& scene, const Resolution& level) override {
     const Support s = supports(scene);
     if (!s.ok)
       throw InputError(
           fmt::format("{}: the eulerian solver cannot run it: {}", scene.file, s.reason));
-    const double cfl = level.cfl.value_or(scene.time.cfl);
-    if (cfl > max_courant) {
-      throw InputError(fmt::format(
-          "{}: {} = {:g} is above {:g}, the largest Courant number at which the eulerian "
-          "solver's Adams–Bashforth convection stays stable (eulerian/solver.h)",
-          scene.file, level.cfl ? "the level's 'cfl'" : "'time.cfl'", cfl, max_courant));
-    }
-    stepper_.reset();
-    bc_.reset();
-    layout_.reset();
-    scene_ = &scene;
-    level_ = level;
-    settings_ = Settings::from(scene_options(scene));
-    pressure_options_ = ScopedPetscOptions(settings_.petsc, "pressure_");
-    viscous_options_ = ScopedPetscOptions(settings_.petsc_viscous, "viscous_");
-    const CartesianGrid grid = make_grid(scene, level, settings_);
-    const auto slabs =
-        settings_.poisson == PoissonMethod::fft ? fft_slabs(grid) : std::vector<PetscInt>{};
-    layout_ = std::make_unique<Layout>(grid, scene.domain, slabs);
-    bc_ = std::make_unique<BoundaryConditions>(scene, *layout_);
-    stepper_ = std::make_unique<Stepper>(scene, *layout_, *bc_, settings_);
+    const Support a = accepts(scene, level);
+    if (!a.ok) throw InputError(fmt::format("{}: {}", scene.file, a.reason));
+    build(scene, level);
     stepper_->initialise();
     exact_ = has_exact_error(scene) ? make_exact_flow(scene) : nullptr;
-    forces_.clear();
     series_.clear();
-    for (const std::string& name : scene.monitor.forces) {
-      for (const Body& b : scene.bodies) {
-        if (b.name == name) forces_.emplace_back(scene, *layout_, b, settings_.force_box_margin);
-      }
-    }
     series_.resize(forces_.size());
     measure_forces();
   }
@@ -260,7 +217,8 @@ class EulerianSolver : public Solver {
       m["poisson_iterations_max"] = st.poisson_iterations_max;
     }
     if (exact_) {
-      m["velocity_error_l2"] = velocity_error_l2(*layout_, stepper_->velocity_local(), *exact_, t);
+      m["velocity_error_l2_native"] =
+          velocity_error_l2(*layout_, stepper_->velocity_local(), *exact_, t);
       if (!scene_->initial_as<PoiseuilleState>() && st.steps > 0) {
         m["pressure_error_l2"] =
             pressure_error_l2(*layout_, stepper_->pressure(), *exact_, scene_->fluid.density,
@@ -311,6 +269,46 @@ class EulerianSolver : public Solver {
   }
 
  private:
+  // The discretisation of the scene at the level, in the state before initialise().
+  void build(const Scene& scene, const Resolution& level) {
+    forces_.clear();
+    stepper_.reset();
+    bc_.reset();
+    layout_.reset();
+    scene_ = &scene;
+    level_ = level;
+    settings_ = Settings::from(scene_options(scene));
+    // The previous start's options go first: a new set skips the options already set.
+    pressure_options_ = ScopedPetscOptions();
+    viscous_options_ = ScopedPetscOptions();
+    pressure_options_ = ScopedPetscOptions(settings_.petsc, "pressure_");
+    viscous_options_ = ScopedPetscOptions(settings_.petsc_viscous, "viscous_");
+    const CartesianGrid grid = make_grid(scene, level, settings_);
+    const auto slabs =
+        settings_.poisson == PoissonMethod::fft ? fft_slabs(grid) : std::vector<PetscInt>{};
+    layout_ = std::make_unique<Layout>(grid, scene.domain, slabs);
+    bc_ = std::make_unique<BoundaryConditions>(scene, *layout_);
+    stepper_ = std::make_unique<Stepper>(scene, *layout_, *bc_, settings_);
+    for (const std::string& name : scene.monitor.forces) {
+      for (const Body& b : scene.bodies) {
+        if (b.name == name) forces_.emplace_back(scene, *layout_, b, settings_.force_box_margin);
+      }
+    }
+  }
+
+  std::vector<Term> built_terms() const {
+    std::vector<Term> t = stepper_->terms();
+    for (Term& term : t) {
+      if (term.name != "immersed bodies") continue;
+      std::vector<std::string> names;
+      for (const BodyForces& f : forces_) names.push_back(f.body().name);
+      term.detail +=
+          fmt::format("; forces on {} by surface integral and momentum balance",
+                      names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", ")));
+    }
+    return t;
+  }
+
   ForceRecord measure_body(std::size_t b) {
     return forces_[b].measure(stepper_->velocity(), stepper_->pressure(),
                               stepper_->pressure_increment(), stepper_->time());
@@ -372,7 +370,7 @@ class EulerianSolver : public Solver {
                        double sign = 1.0) {
     double v = -INFINITY;
     for (const ForceRecord& r : s) {
-      if (r.t >= from) v = std::max(v, sign * (r.*field));
+      if (r.t >= from) v = max_or_nan(v, sign * (r.*field));
     }
     return v;
   }

@@ -23,7 +23,8 @@
 //
 // Pressure: M phi = -V D u* / dt, M = -V D G, solved to an absolute tolerance that bounds the RMS
 // divergence after projection, h |D u| / U, by `divergence_tolerance` (default 1e-12): CG with
-// geometric multigrid on the DMDA hierarchy (default, multigrid.h) or hypre BoomerAMG, set up once,
+// geometric multigrid on the DMDA hierarchy (default, multigrid.h) or hypre BoomerAMG (the one for
+// the assembled operator of cut cells), set up once,
 // previous increment as the initial guess, constant null space where no boundary fixes p; FFTW for
 // boxes periodic in every direction (poisson.h).
 //

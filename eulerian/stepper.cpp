@@ -1,8 +1,11 @@
 #include "eulerian/stepper.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "core/analytic/exact_flow.h"
+#include "core/nan_max.h"
 #include "core/parallel.h"
 #include "core/scales.h"
 #include "eulerian/projection.h"
@@ -24,9 +27,24 @@ std::optional<CutFluxes> make_cut_fluxes(const Scene& scene, const Layout& layou
   return std::make_optional<CutFluxes>(scene.bodies, layout, bc, settings.cut_cell_merge);
 }
 
-std::optional<Vec> uniform_force(const Scene& scene) {
+std::string vector_text(const Vec& v, int dim) {
+  return fmt::format("({})", fmt::join(v.data(), v.data() + dim, ", "));
+}
+
+std::optional<UniformForce> uniform_force(const Scene& scene) {
   if (!scene.gravity && !scene.body_force) return std::nullopt;
-  return scene.gravity.value_or(Vec::Zero()) + scene.body_force.value_or(Vec::Zero());
+  UniformForce f;
+  const int dim = scene.domain.dim;
+  if (scene.gravity) {
+    f.acceleration += *scene.gravity;
+    f.parts.push_back({"gravity", fmt::format("g = {} m/s^2", vector_text(*scene.gravity, dim))});
+  }
+  if (scene.body_force) {
+    f.acceleration += *scene.body_force;
+    f.parts.push_back(
+        {"body force", fmt::format("a = {} m/s^2", vector_text(*scene.body_force, dim))});
+  }
+  return f;
 }
 
 }  // namespace
@@ -73,6 +91,23 @@ Stepper::Stepper(const Scene& scene, const Layout& layout, const BoundaryConditi
     inverse = std::max(inverse, sum);
   });
   rate_floor_ = velocity_scale_ * max_all(inverse);
+}
+
+std::vector<Term> Stepper::terms() const {
+  std::vector<Term> t = {
+      {"convection", advection_.describe()},
+      {"pressure projection",
+       fmt::format("incremental, {} update; Poisson by {}{}, max h|div u|/U <= {:g}",
+                   rotational() ? "rotational" : "standard", poisson_->describe(),
+                   cut_ ? " on the cut-cell operator" : "", settings_.divergence_tolerance)}};
+  if (viscous_) t.push_back({"viscous diffusion", viscous_->describe()});
+  if (force_) t.insert(t.end(), force_->parts.begin(), force_->parts.end());
+  if (immersed_) {
+    t.push_back({"immersed bodies",
+                 fmt::format("{}; {}", immersed_->describe(),
+                             cut_ ? cut_->describe() : std::string("staircase fluxes"))});
+  }
+  return t;
 }
 
 void Stepper::refresh(double t) {
@@ -146,7 +181,7 @@ void Stepper::explicit_tendency(double dt) {
     const int dim = layout_.dim();
     const Strides owned(layout_.owned_faces());
     for (int d = 0; d < dim; ++d) {
-      const double f = dt * (*force_)[d];
+      const double f = dt * force_->acceleration[d];
       if (f == 0.0) continue;
       for_each(layout_.momentum_faces(d),
                [&](int i, int j, int k) { r[owned.at(i, j, k) * dim + d] += f; });
@@ -228,7 +263,7 @@ void Stepper::correct_velocity(double dt) {
 
 void Stepper::update_pressure() {
   PX_PETSC(VecAXPY(p_, 1.0, phi_));
-  if (viscous_ && settings_.rotational) PX_PETSC(VecAXPY(p_, -0.5 * viscous_->viscosity(), div_));
+  if (rotational()) PX_PETSC(VecAXPY(p_, -0.5 * viscous_->viscosity(), div_));
   PX_PETSC(DMGlobalToLocal(layout_.cell_dm(), p_, INSERT_VALUES, p_local_));
 }
 
@@ -324,7 +359,7 @@ void Stepper::measure() {
   rate_ = std::max(max_all(rate), rate_floor_);
   stats_.divergence = max_all(worst) / reference_speed(u_max_);
 
-  stats_.divergence_max = std::max(stats_.divergence_max, stats_.divergence);
+  stats_.divergence_max = max_or_nan(stats_.divergence_max, stats_.divergence);
 }
 
 void Stepper::save(Checkpoint& c) const {

@@ -16,6 +16,7 @@
 
 #include "core/checkpoint.h"
 #include "core/scene.h"
+#include "core/solver.h"
 #include "eulerian/advection.h"
 #include "eulerian/boundary.h"
 #include "eulerian/cut_flux.h"
@@ -36,6 +37,12 @@ struct StepStatistics {
   int viscous_iterations = 0;   // of the last step
   double divergence = 0.0;      // max h |D u| / U after the last projection
   double divergence_max = 0.0;  // over the run
+};
+
+// g + a: the one explicit body force of the momentum equation, with the scene's parts it sums.
+struct UniformForce {
+  Vec acceleration = Vec::Zero();
+  std::vector<Term> parts;  // "gravity", "body force"
 };
 
 class Stepper {
@@ -60,6 +67,9 @@ class Stepper {
   PetscVec pressure_increment() const { return phi_; }
   double last_dt() const { return last_dt_; }
   double max_velocity() const { return u_max_; }
+  // The terms of the momentum equation and the projection, each described by the component built
+  // for it (`parallax info` and the run header print these).
+  std::vector<Term> terms() const;
 
   void save(Checkpoint& c) const;
   void load(const Checkpoint& c);
@@ -75,6 +85,7 @@ class Stepper {
   void divergence_of(const double* u_local, double* div) const;  // D u, cut fluxes included
   double max_speed(PetscVec u_local) const;
   double reference_speed(double speed) const;
+  bool rotational() const { return viscous_ && settings_.rotational; }
 
   const Scene& scene_;
   const Layout& layout_;
@@ -84,7 +95,7 @@ class Stepper {
   std::optional<CutFluxes> cut_;              // bodies with the option cut_cells
   std::optional<ImmersedBoundary> immersed_;  // when the scene has bodies
   std::optional<Viscous> viscous_;
-  std::optional<Vec> force_;  // g + body force, when the scene has either
+  std::optional<UniformForce> force_;  // when the scene has gravity or a body force
   std::unique_ptr<PoissonSolver> poisson_;
   VecHandle u_, u_local_, work_local_, tendency_;        // faces
   VecHandle transport_, transport_local_;                // faces: cut_'s transporting velocity

@@ -11,6 +11,8 @@
 // hydrostatic part of the current position: p = p_dyn + rho g . X (p = 0 on the free surface
 // remains the natural condition). The integrand is a polynomial of degree 5 per axis: 3 x 3 Gauss
 // points integrate it exactly.
+#include <fmt/format.h>
+
 #include "core/parallel.h"
 #include "lagrangian/terms.h"
 
@@ -32,6 +34,12 @@ class Gravity : public KickTerm {
   void add_acceleration(const LabelState& s, ::Vec y, double scale) const override {
     acceleration(s.d);
     LAG_PETSC(VecAXPY(y, scale, accel_));
+  }
+
+  Term describe() const override {
+    return {"gravity", fmt::format("g = ({:g}, {:g}) m/s^2: potential energy of the occupied "
+                                   "region, in the RATTLE kicks",
+                                   g_[0], g_[1])};
   }
 
   double potential_energy(const LabelState& s) const override {

@@ -10,6 +10,8 @@
 // vanishes on the exact solution (J = J0), keeps the step variational and symplectic, and enters
 // the energy. (Flanagan & Belytschko 1981 control hourglass modes of Q1 elements with a similar
 // stiffness.)
+#include <fmt/format.h>
+
 #include <cmath>
 #include <vector>
 
@@ -69,6 +71,11 @@ class HourglassControl : public KickTerm {
   void add_acceleration(const LabelState& s, ::Vec y, double scale) const override {
     acceleration(s.d);
     LAG_PETSC(VecAXPY(y, scale, accel_));
+  }
+
+  Term describe() const override {
+    return {"hourglass control",
+            fmt::format("(kappa/2) int (J - J0)^2, kappa = {:.4g} Pa", kappa_)};
   }
 
   double potential_energy(const LabelState& s) const override {

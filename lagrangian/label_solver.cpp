@@ -73,25 +73,19 @@ Support LabelSolver::supports(const Scene& scene) const {
   return Support::yes();
 }
 
+// Read from the built dynamics (rattle.h, terms.h): this solver's when started on the scene, else
+// those built for the scene's first level.
 std::vector<Term> LabelSolver::terms(const Scene& scene) const {
-  std::vector<Term> t = {
-      {"label dynamics", "RATTLE (constrained Störmer–Verlet), Q2 positions, lumped GLL mass"},
-      {"incompressibility J = J0", "continuous Q1 pressure multipliers (Taylor–Hood)"}};
-  if (scene.gravity) {
-    t.push_back({"gravity", "potential energy of the occupied region, in the RATTLE kicks"});
-  }
-  const double kappa = hourglass_stiffness(scene, scene_options(scene, options()));
-  if (kappa > 0) {
-    t.push_back(
-        {"hourglass control", fmt::format("(kappa/2) int (J - J0)^2, kappa = {:.4g} Pa", kappa)});
-  }
-  if (scene.fluid.viscous()) {
-    t.push_back({"viscous (Gerber)", fmt::format("weak form, Strang-split Heun, nu = {:g} m^2/s",
-                                                 *scene.fluid.viscosity)});
-  }
-  if (scene.initial_as<GerstnerState>()) {
+  if (dynamics_ && scene_ == &scene) return built_terms();
+  LabelSolver probe;
+  probe.start(scene, scene.level("lagrangian", 0));
+  return probe.built_terms();
+}
+
+std::vector<Term> LabelSolver::built_terms() const {
+  std::vector<Term> t = dynamics_->terms();
+  if (flow_->free_surface()) {
     t.push_back({"free surface", "p = p_atm on the label line b = 0 (natural condition)"});
-    t.push_back({"bottom label line", "moves on the exact Gerstner orbits"});
   }
   return t;
 }

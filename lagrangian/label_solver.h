@@ -66,6 +66,7 @@ class LabelSolver : public Solver {
 
  private:
   void build(const Scene& scene, const Options& o);
+  std::vector<Term> built_terms() const;
   void check_distortion(double previous, double dt);
 
   const Scene* scene_ = nullptr;

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/checkpoint.h"
+#include "core/nan_max.h"
 #include "core/parallel.h"
 #include "lagrangian/rattle.h"
 
@@ -50,11 +51,11 @@ void Monitors::element_pass(const LabelState& s, bool initial, Snapshot& out,
         const double jw = va * yb - vb * ya - xa * ub + xb * ua;
         const Vec xg(value(x.x, tab.n[g]), value(x.y, tab.n[g]), 0.0);
         if (initial) cauchy0_[k] = jw;
-        out.jacobian_pointwise = std::max(out.jacobian_pointwise, std::abs(jac - flow_.j0(b)));
-        out.distortion = std::max(out.distortion, condition_number(xa, xb, ya, yb));
+        out.jacobian_pointwise = max_or_nan(out.jacobian_pointwise, std::abs(jac - flow_.j0(b)));
+        out.distortion = max_or_nan(out.distortion, condition_number(xa, xb, ya, yb));
         out.cauchy_error =
-            std::max(out.cauchy_error, std::abs(jw - flow_.cauchy_reference(a, b, xg, jac, s.t)));
-        out.cauchy_drift = std::max(out.cauchy_drift, std::abs(jw - cauchy0_[k]));
+            max_or_nan(out.cauchy_error, std::abs(jw - flow_.cauchy_reference(a, b, xg, jac, s.t)));
+        out.cauchy_drift = max_or_nan(out.cauchy_drift, std::abs(jw - cauchy0_[k]));
         if (!wave) continue;
         // Weber: u . X_a = w(b) + phi_a, u . X_b = phi_b with phi = (wA/k) e^{kb} sin(theta).
         const double uu = value(u.x, tab.n[g]), vv = value(u.y, tab.n[g]);
@@ -62,7 +63,7 @@ void Monitors::element_pass(const LabelState& s, bool initial, Snapshot& out,
         const double c = wave->omega() * wave->orbit_radius(b);
         const double ra = uu * xa + vv * ya - wave->weber_w(b) - c * std::cos(th);
         const double rb = uu * xb + vv * yb - c * std::sin(th);
-        out.weber_error = std::max(out.weber_error, std::hypot(ra, rb));
+        out.weber_error = max_or_nan(out.weber_error, std::hypot(ra, rb));
       }
       if (!inviscid_) continue;
       // Circulation int u . X_xi dxi along the element's node rows q (3-point Gauss, exact).
@@ -107,7 +108,7 @@ void Monitors::node_pass(const LabelState& s, Snapshot& out, std::vector<double>
       sums[2] += mass * exact.squaredNorm();
       if (wave) {
         const Vec e = wave->position(a, b, s.t) - x;
-        out.position_error = std::max(out.position_error, e.norm() / wave->amplitude());
+        out.position_error = max_or_nan(out.position_error, e.norm() / wave->amplitude());
         if (j == top) {
           const double th = -wave->k() * (a - grid_.node_a(0));
           sums[3] += x[1] * std::cos(th);
@@ -185,7 +186,8 @@ Snapshot Monitors::measure(const LabelState& s, const Rattle& dynamics, bool ini
   if (initial) std::copy(gamma, gamma + rows, circulation0_.begin());
   const double gamma_scale = flow_.velocity_scale() * grid_.length_a();
   for (int j = 0; j < rows; ++j) {
-    out.circulation_drift = std::max(out.circulation_drift, std::abs(gamma[j] - circulation0_[j]));
+    out.circulation_drift =
+        max_or_nan(out.circulation_drift, std::abs(gamma[j] - circulation0_[j]));
   }
   out.circulation_drift /= gamma_scale;
   return out;
@@ -202,16 +204,16 @@ void Monitors::observe(const LabelState& s, const Rattle& dynamics, bool initial
     e0_ = e, ek0_ = last_.kinetic;
     phase_.start(last_.surface_mode);
   }
-  drift_max_ = std::max(drift_max_, std::abs(e - e0_));
-  violation_max_ = std::max(violation_max_, dynamics.last_violation());
-  jacobian_max_ = std::max(jacobian_max_, last_.jacobian_pointwise);
-  cauchy_max_ = std::max(cauchy_max_, last_.cauchy_error);
-  cauchy_drift_max_ = std::max(cauchy_drift_max_, last_.cauchy_drift);
-  weber_max_ = std::max(weber_max_, last_.weber_error);
-  distortion_max_ = std::max(distortion_max_, last_.distortion);
-  hourglass_max_ = std::max(hourglass_max_, last_.hourglass);
-  node_alternation_max_ = std::max(node_alternation_max_, last_.node_alternation);
-  circulation_max_ = std::max(circulation_max_, last_.circulation_drift);
+  drift_max_ = max_or_nan(drift_max_, std::abs(e - e0_));
+  violation_max_ = max_or_nan(violation_max_, dynamics.last_violation());
+  jacobian_max_ = max_or_nan(jacobian_max_, last_.jacobian_pointwise);
+  cauchy_max_ = max_or_nan(cauchy_max_, last_.cauchy_error);
+  cauchy_drift_max_ = max_or_nan(cauchy_drift_max_, last_.cauchy_drift);
+  weber_max_ = max_or_nan(weber_max_, last_.weber_error);
+  distortion_max_ = max_or_nan(distortion_max_, last_.distortion);
+  hourglass_max_ = max_or_nan(hourglass_max_, last_.hourglass);
+  node_alternation_max_ = max_or_nan(node_alternation_max_, last_.node_alternation);
+  circulation_max_ = max_or_nan(circulation_max_, last_.circulation_drift);
   if (flow_.free_surface()) phase_.add(s.t, last_.surface_mode);
 }
 

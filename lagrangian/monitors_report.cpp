@@ -35,7 +35,7 @@ Diagnostics Monitors::diagnostics(const Rattle& dynamics) const {
 
 void Monitors::add_metrics(Metrics& m) const {
   m["kinetic_energy"] = last_.kinetic;
-  m["velocity_error_l2"] = last_.velocity_error;
+  m["velocity_error_l2_native"] = last_.velocity_error;
   m["jacobian_error_max"] = violation_max_;
   m["jacobian_pointwise_error_max"] = jacobian_max_;
   m["hourglass_energy_max"] = hourglass_max_;
@@ -50,8 +50,7 @@ void Monitors::add_metrics(Metrics& m) const {
   if (flow_.wave()) {
     m["position_error_max"] = last_.position_error;
     m["weber_invariant_error_max"] = weber_max_;
-    const double c = phase_speed_error();
-    if (std::isfinite(c)) m["phase_speed_error"] = c;
+    m["phase_speed_error_native"] = phase_speed_error();
   }
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/nan_max.h"
 #include "core/parallel.h"
 
 namespace parallax::lagrangian {
@@ -45,13 +46,14 @@ void add_pressure_metrics(Metrics& m, const LabelGrid& grid, const LabelFlow& fl
   const double mean = wave ? 0.0 : 1.0;  // Taylor–Green: remove the means
   const double err = total[2] - mean * total[1] * total[1] / total[0];
   const double norm = total[4] - mean * total[3] * total[3] / total[0];
-  m["pressure_error_l2"] = norm > 0 ? std::sqrt(std::max(0.0, err) / norm) : NAN;
+  // Round-off can leave err a hair below zero; a NaN stays NaN (std::max(0.0, NaN) is 0).
+  m["pressure_error_l2"] = norm > 0 ? std::sqrt((err < 0.0 ? 0.0 : err) / norm) : NAN;
   if (!wave) return;
   std::vector<double> ghi(rows), gneg(rows);
   MPI_Allreduce(hi.data(), ghi.data(), rows, MPI_DOUBLE, MPI_MAX, world());
   MPI_Allreduce(neg_lo.data(), gneg.data(), rows, MPI_DOUBLE, MPI_MAX, world());
   double spread = 0.0;
-  for (int k = 0; k < rows; ++k) spread = std::max(spread, ghi[k] + gneg[k]);
+  for (int k = 0; k < rows; ++k) spread = max_or_nan(spread, ghi[k] + gneg[k]);
   m["isobar_deviation_max"] = spread / (rho_g.norm() * wave->amplitude());
 }
 

@@ -46,4 +46,21 @@ void PressureSolver::solve(::Vec b, ::Vec x) {
   iterations_ += its;
 }
 
+std::string PressureSolver::describe() const {
+  KSPType type = nullptr;
+  PCType pc_type = nullptr;
+  PC pc = nullptr;
+  LAG_PETSC(KSPGetType(ksp_, &type));
+  LAG_PETSC(KSPGetPC(ksp_, &pc));
+  LAG_PETSC(PCGetType(pc, &pc_type));
+  const std::string ksp(type), preconditioner(pc_type);
+  if (ksp == KSPPREONLY && preconditioner == PCLU) {
+    MatSolverType package = nullptr;
+    LAG_PETSC(PCFactorGetMatSolverType(pc, &package));
+    return fmt::format("{} LU", package ? package : "PETSc");
+  }
+  if (ksp == KSPCG && preconditioner == PCGAMG) return "CG + GAMG";
+  return fmt::format("{} + {} (from PETSc options)", ksp, preconditioner);
+}
+
 }  // namespace parallax::lagrangian

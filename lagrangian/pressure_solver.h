@@ -22,6 +22,8 @@ class PressureSolver {
   void solve(::Vec b, ::Vec x);
   long solves() const { return solves_; }
   long iterations() const { return iterations_; }
+  // The solve as configured (PETSc options included): "MUMPS LU", "CG + GAMG", ...
+  std::string describe() const;
 
  private:
   MatHandle s_;

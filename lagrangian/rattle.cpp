@@ -121,4 +121,15 @@ void Rattle::step(LabelState& s, double h) {
   s.t += h;
 }
 
+std::vector<Term> Rattle::terms() const {
+  std::vector<Term> t = {
+      {"label dynamics", "RATTLE (constrained Störmer–Verlet), Q2 positions, lumped GLL mass"},
+      {"incompressibility J = J0",
+       "continuous Q1 pressure multipliers (Taylor–Hood), S solved by " + solver_->describe()}};
+  for (const auto& k : kicks_) t.push_back(k->describe());
+  for (const auto& s : splits_) t.push_back(s->describe());
+  if (line_) t.push_back({"bottom label line", "moves on the exact Gerstner orbits"});
+  return t;
+}
+
 }  // namespace parallax::lagrangian

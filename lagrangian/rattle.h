@@ -45,6 +45,8 @@ class Rattle {
   int last_iterations() const { return iterations_; }
   double last_violation() const { return violation_; }
   long total_iterations() const { return total_iterations_; }
+  // The dynamics, the constraint with its solver and the terms built, each described by itself.
+  std::vector<Term> terms() const;
   void restore_counters(int last, double violation, long total) {
     iterations_ = last, violation_ = violation, total_iterations_ = total;
   }

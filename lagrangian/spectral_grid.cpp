@@ -1,5 +1,7 @@
 #include "lagrangian/spectral_grid.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -54,7 +56,13 @@ std::vector<std::pair<double, double>> gauss_rows(int n, RowPoints rows) {
 
 SpectralGrid::SpectralGrid(int na, int nb, double a0, double length_a, double depth, RowPoints rows,
                            bool dealias)
-    : na_(na), nb_(nb), a0_(a0), length_a_(length_a), depth_(depth), dealias_(dealias) {
+    : na_(na),
+      nb_(nb),
+      a0_(a0),
+      length_a_(length_a),
+      depth_(depth),
+      dealias_(dealias),
+      rows_(rows) {
   const int r = nb + 1;
   for (int j = 0; j < r; ++j) {
     s_.push_back(-std::cos(pi * j / nb));
@@ -173,6 +181,14 @@ std::complex<double> SpectralGrid::first_mode(const Eigen::RowVectorXd& row) con
   const double k = 2.0 * pi / length_a_;
   for (int i = 0; i < na_; ++i) c += row[i] * std::exp(std::complex<double>(0.0, -k * a(i)));
   return 2.0 * c / static_cast<double>(na_);
+}
+
+std::string SpectralGrid::describe() const {
+  return fmt::format(
+      "Fourier ({} nodes) x Chebyshev–Lobatto ({} rows) labels, interior equations at the {}–Gauss "
+      "points, products along a {}",
+      na_, nb_ + 1, rows_ == RowPoints::legendre ? "Legendre" : "Chebyshev",
+      dealias_ ? "dealiased (3/2 rule)" : "at the nodes");
 }
 
 }  // namespace parallax::lagrangian

@@ -7,6 +7,7 @@
 // label derivatives. A field is a (nb + 1) x na matrix: row j is the label row b_j, column i the
 // label a_i.
 #include <Eigen/Dense>
+#include <string>
 #include <vector>
 
 namespace parallax::lagrangian {
@@ -25,6 +26,7 @@ class SpectralGrid {
                bool dealias);
 
   int na() const { return na_; }
+  std::string describe() const;  // the labels, the rows and the products, as built
   int nb() const { return nb_; }
   int rows() const { return nb_ + 1; }
   long node_count() const { return static_cast<long>(na_) * (nb_ + 1); }
@@ -78,6 +80,7 @@ class SpectralGrid {
   int na_, nb_;
   double a0_, length_a_, depth_;
   bool dealias_ = false;
+  RowPoints rows_ = RowPoints::legendre;
   Eigen::MatrixXd fine_, coarse_;  // nodes -> nf points along a, and back onto the na modes
   std::vector<double> b_, bg_, wg_, s_, wb_;  // nodes, Gauss rows, weights, Lobatto s, barycentric
   Eigen::MatrixXd fa_, mi_, dg_, dl_, da_full_, db_full_;

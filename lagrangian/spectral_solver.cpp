@@ -8,6 +8,7 @@
 
 #include "core/checkpoint.h"
 #include "core/errors.h"
+#include "core/nan_max.h"
 #include "core/output.h"
 #include "core/parallel.h"
 #include "lagrangian/label_solver.h"
@@ -49,12 +50,23 @@ Support SpectralLabelSolver::supports(const Scene& scene) const {
   return Support::yes();
 }
 
+// Read from the built grid and step: this solver's when started on the scene, else those built
+// for the scene's first level.
 std::vector<Term> SpectralLabelSolver::terms(const Scene& scene) const {
+  if (step_ && scene_ == &scene) return built_terms();
+  SpectralLabelSolver probe(schema_);
+  probe.start(scene, scene.level("lagrangian", 0));
+  return probe.built_terms();
+}
+
+std::vector<Term> SpectralLabelSolver::built_terms() const {
   return {{"label dynamics",
-           "vorticity scheme: J = J0 and the Cauchy invariant J w = J0 w0 per cell (midpoint), "
-           "Fourier x Chebyshev labels"},
+           "vorticity scheme: J = J0 and the Cauchy invariant J w = J0 w0 per cell (midpoint), " +
+               grid_->describe()},
           {"free surface", "momentum along b = 0 (p = p_atm), centred second difference in time"},
-          {"gravity", "in the surface momentum and the recovered pressure"},
+          {"gravity", fmt::format("g = {:g} m/s^2 along -y, in the surface momentum and the "
+                                  "recovered pressure",
+                                  g_)},
           {"bottom label line", "its height moves on the exact Gerstner orbits"}};
 }
 
@@ -84,6 +96,7 @@ void SpectralLabelSolver::start(const Scene& scene, const Resolution& level) {
   // The dense products and LU here are small (a few hundred unknowns): Eigen's OpenMP threads
   // cost more than they give (measured 36 s against 23 s for 40 000 steps of 17 x 16 labels).
   Eigen::setNbThreads(1);
+  scene_ = &scene;
   std::string why;
   flow_ = make_label_flow(scene, &why);
   const Options o = scene_options(scene, options());
@@ -202,10 +215,10 @@ SpectralSnapshot SpectralLabelSolver::measure() const {
       const Vec exact = wave.label_velocity(a, b, s.t);
       err += w * (std::pow(uc(m, i) - exact[0], 2) + std::pow(vc(m, i) - exact[1], 2));
       norm += w * exact.squaredNorm();
-      out.jacobian_error = std::max(out.jacobian_error, std::abs(held[c] - j0[c]));
-      out.jacobian_pointwise = std::max(out.jacobian_pointwise, std::abs(jac - wave.jacobian(b)));
-      out.cauchy_error = std::max(out.cauchy_error, std::abs(jw[c] - wave.cauchy_invariant(b)));
-      out.cauchy_drift = std::max(out.cauchy_drift, std::abs(jw[c] - step_->cauchy0()[c]));
+      out.jacobian_error = max_or_nan(out.jacobian_error, std::abs(held[c] - j0[c]));
+      out.jacobian_pointwise = max_or_nan(out.jacobian_pointwise, std::abs(jac - wave.jacobian(b)));
+      out.cauchy_error = max_or_nan(out.cauchy_error, std::abs(jw[c] - wave.cauchy_invariant(b)));
+      out.cauchy_drift = max_or_nan(out.cauchy_drift, std::abs(jw[c] - step_->cauchy0()[c]));
       out.distortion =
           std::max(out.distortion, condition_number(xa(m, i), xb(m, i), ya(m, i), yb(m, i)));
       // Weber: u . X_a = w(b) + phi_a, u . X_b = phi_b with phi = (wA/k) e^{kb} sin(theta).
@@ -214,7 +227,7 @@ SpectralSnapshot SpectralLabelSolver::measure() const {
       const double ra =
           uc(m, i) * xa(m, i) + vc(m, i) * ya(m, i) - wave.weber_w(b) - cw * std::cos(th);
       const double rb = uc(m, i) * xb(m, i) + vc(m, i) * yb(m, i) - cw * std::sin(th);
-      out.weber_error = std::max(out.weber_error, std::hypot(ra, rb));
+      out.weber_error = max_or_nan(out.weber_error, std::hypot(ra, rb));
     }
   }
   out.velocity_error = norm > 0 ? std::sqrt(err / norm) : std::sqrt(err);
@@ -238,7 +251,7 @@ SpectralSnapshot SpectralLabelSolver::measure() const {
     for (int i = 0; i < na; ++i) {
       const Vec e =
           wave.position(g.a(i), g.b(j), s.t) - Vec(g.a(i) + s.x(j, i), g.b(j) + s.y(j, i), 0.0);
-      out.position_error = std::max(out.position_error, e.norm() / wave.amplitude());
+      out.position_error = max_or_nan(out.position_error, e.norm() / wave.amplitude());
     }
   }
   out.surface_mode = g.first_mode(s.y.row(nb));
@@ -270,14 +283,14 @@ void SpectralLabelSolver::observe(bool initial) {
   // shortened to land on an output or end time is not comparable (monitor.csv shows them all).
   if (steps_ == 1) e0_ = last_.step_energy, reference_dt_ = state_.dt_prev;
   if (steps_ >= 1 && std::abs(state_.dt_prev - reference_dt_) <= 1e-9 * reference_dt_)
-    drift_max_ = std::max(drift_max_, std::abs(last_.step_energy - e0_ - bottom_work_));
-  jacobian_max_ = std::max(jacobian_max_, last_.jacobian_error);
-  pointwise_max_ = std::max(pointwise_max_, last_.jacobian_pointwise);
-  cauchy_max_ = std::max(cauchy_max_, last_.cauchy_error);
-  cauchy_drift_max_ = std::max(cauchy_drift_max_, last_.cauchy_drift);
-  weber_max_ = std::max(weber_max_, last_.weber_error);
-  distortion_max_ = std::max(distortion_max_, last_.distortion);
-  nyquist_max_ = std::max(nyquist_max_, last_.nyquist);
+    drift_max_ = max_or_nan(drift_max_, std::abs(last_.step_energy - e0_ - bottom_work_));
+  jacobian_max_ = max_or_nan(jacobian_max_, last_.jacobian_error);
+  pointwise_max_ = max_or_nan(pointwise_max_, last_.jacobian_pointwise);
+  cauchy_max_ = max_or_nan(cauchy_max_, last_.cauchy_error);
+  cauchy_drift_max_ = max_or_nan(cauchy_drift_max_, last_.cauchy_drift);
+  weber_max_ = max_or_nan(weber_max_, last_.weber_error);
+  distortion_max_ = max_or_nan(distortion_max_, last_.distortion);
+  nyquist_max_ = max_or_nan(nyquist_max_, last_.nyquist);
   phase_.add(state_.t, last_.surface_mode);
 }
 
@@ -339,7 +352,7 @@ double SpectralLabelSolver::bottom_power() const {
 Metrics SpectralLabelSolver::metrics() const {
   Metrics m;
   m["kinetic_energy"] = last_.kinetic;
-  m["velocity_error_l2"] = last_.velocity_error;
+  m["velocity_error_l2_native"] = last_.velocity_error;
   m["jacobian_error_max"] = jacobian_max_;
   m["jacobian_pointwise_error_max"] = pointwise_max_;
   m["distortion_max"] = distortion_max_;
@@ -352,7 +365,7 @@ Metrics SpectralLabelSolver::metrics() const {
   m["weber_invariant_error_max"] = weber_max_;
   const Gerstner& wave = *flow_->wave();
   const double omega = phase_.omega();
-  if (std::isfinite(omega)) m["phase_speed_error"] = std::abs(omega / wave.omega() - 1.0);
+  m["phase_speed_error_native"] = std::abs(omega / wave.omega() - 1.0);
   if (steps_ >= 2) {
     const Field p = pressure();
     double err = 0, norm = 0, spread = 0;
@@ -360,7 +373,7 @@ Metrics SpectralLabelSolver::metrics() const {
       const double exact = wave.label_pressure(grid_->b(j));
       err += (p.row(j).array() - exact).square().sum();
       norm += grid_->na() * exact * exact;
-      spread = std::max(spread, p.row(j).maxCoeff() - p.row(j).minCoeff());
+      spread = max_or_nan(spread, p.row(j).maxCoeff() - p.row(j).minCoeff());
     }
     m["pressure_error_l2"] = norm > 0 ? std::sqrt(err / norm) : NAN;
     m["isobar_deviation_max"] = spread / (rho_ * g_ * wave.amplitude());

@@ -50,6 +50,7 @@ class SpectralLabelSolver : public Solver {
   void load(const Checkpoint& c) override;
 
  private:
+  std::vector<Term> built_terms() const;
   SpectralSnapshot measure() const;
   void observe(bool initial);
   Field pressure() const;
@@ -60,6 +61,7 @@ class SpectralLabelSolver : public Solver {
   std::optional<std::array<double, 2>> locate(const Vec& x) const;
 
   OptionSchema schema_;
+  const Scene* scene_ = nullptr;
   std::unique_ptr<LabelFlow> flow_;
   std::unique_ptr<SpectralGrid> grid_;
   std::unique_ptr<CauchyStep> step_;

@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 
+#include "core/solver.h"
 #include "core/vec.h"
 #include "lagrangian/label_grid.h"
 #include "lagrangian/label_state.h"
@@ -31,6 +32,7 @@ class KickTerm {
   // for the initial pressure (scale 1).
   virtual void add_acceleration(const LabelState& s, ::Vec y, double scale) const = 0;
   virtual double potential_energy(const LabelState& s) const = 0;
+  virtual Term describe() const = 0;  // what `parallax info` lists
 };
 
 // Projects a velocity onto G v = 0 at the current positions (the integrator provides it).
@@ -42,6 +44,7 @@ class SplitTerm {
   virtual void advance(LabelState& s, double dt, const VelocityProjection& project) = 0;
   // The largest stable dt of the split integration.
   virtual double stable_dt() const = 0;
+  virtual Term describe() const = 0;
 };
 
 std::unique_ptr<KickTerm> make_gravity(const LabelGrid& grid, const Vec& g, double density,

@@ -1,5 +1,7 @@
 // The Lagrangian viscous term of seed notes §7.5 in weak form, Strang-split around RATTLE
 // (terms.h).
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "lagrangian/terms.h"
@@ -38,6 +40,10 @@ class Viscosity : public SplitTerm {
 
   // The explicit bound: the largest eigenvalue of W K on an undeformed Q2 grid with lumped mass is
   // 24 nu / h^2 per axis (h the element size); Heun is stable for dt lambda <= 2.
+  Term describe() const override {
+    return {"viscous (Gerber)", fmt::format("weak form, Strang-split Heun, nu = {:g} m^2/s", nu_)};
+  }
+
   double stable_dt() const override {
     const double h = std::min(grid_.element_width(), grid_.element_height(0));
     return 2.0 * h * h / (48.0 * nu_);

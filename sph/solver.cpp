@@ -48,7 +48,11 @@ Support SphSolver::supports(const Scene& scene) const {
   return Support::yes();
 }
 
+// The interactions a system runs are chosen by its settings (sph/settings.h, resolved once by
+// resolve_settings): those of the built system when started on the scene, else those start would
+// resolve for the scene's first level.
 std::vector<Term> SphSolver::terms(const Scene& scene) const {
+  if (system_ && scene_ == &scene) return describe_terms(scene, system_->settings);
   return describe_terms(scene, resolve_settings(scene, representative_level(scene)));
 }
 

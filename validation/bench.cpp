@@ -7,6 +7,7 @@
 
 #include "core/errors.h"
 #include "core/run.h"
+#include "validation/checks.h"
 #include "validation/child_run.h"
 #include "validation/figures.h"
 #include "validation/registry.h"
@@ -37,11 +38,19 @@ std::vector<int> levels_to_run(const Scene& scene, const std::string& solver,
   return out;
 }
 
-// Each run against the other solvers' finest run, at the end time, on the common probe grid.
+// An ok run, or one that stopped unstable where the scene expects it on a state sound enough to
+// measure (a solver's own bound, such as the label grid's distortion). The run loop's guard (NaN,
+// Inf, energy growth) stops on a state it does not measure: no metrics, a failure either way.
+bool is_measured(const Summary& s, const std::string& expect) {
+  return s.status == "ok" || (s.status == "unstable" && expect == "unstable" && !s.metrics.empty());
+}
+
+// Each measured run against the other solvers' finest measured run, at the end time (or the
+// output time both reached that is closest to it), on the common probe grid.
 void cross_validate(std::vector<BenchRow>& rows) {
   std::map<std::string, const BenchRow*> finest;
   for (const auto& r : rows) {
-    if (r.summary.status != "ok") continue;
+    if (!r.measured()) continue;
     auto& f = finest[r.solver];
     if (!f || r.level > f->level) f = &r;
   }
@@ -53,7 +62,7 @@ void cross_validate(std::vector<BenchRow>& rows) {
     return &cache[file];
   };
   for (auto& r : rows) {
-    const Samples* mine = r.summary.status == "ok" ? samples_of(r) : nullptr;
+    const Samples* mine = r.measured() ? samples_of(r) : nullptr;
     if (!mine) continue;
     for (const auto& [other, best] : finest) {
       if (other == r.solver) continue;
@@ -61,6 +70,49 @@ void cross_validate(std::vector<BenchRow>& rows) {
       if (theirs) r.differences[other] = relative_l2_difference(*mine, *theirs, r.summary.time);
     }
   }
+}
+
+// The scenes' checks on the levels this bench ran (the first repeat of each); prints the verdicts
+// and returns how many failed. A bench with --set changes the scene the checks were written for,
+// so it judges none.
+int judge_bench_checks(const std::vector<std::string>& scene_files,
+                       const std::vector<BenchRow>& rows, const BenchOptions& o) {
+  if (!o.overrides.empty()) {
+    fmt::print("checks: not judged (--set changes the scenes they were written for)\n");
+    return 0;
+  }
+  int failed = 0;
+  for (const auto& file : scene_files) {
+    const Scene scene = load_scene_file(file);
+    SceneRuns runs;
+    RunPlan plan;
+    for (const auto& r : rows) {
+      if (r.scene != scene.name) continue;
+      runs[r.solver].push_back({r.level, r.summary, r.dir});
+      plan[r.solver].push_back(r.level);
+    }
+    int counts[5] = {0, 0, 0, 0, 0};
+    for (const auto& c : judge_checks(scene, runs, plan)) {
+      const auto v = c.verdict();
+      ++counts[static_cast<int>(v)];
+      if (v != CheckOutcome::Verdict::pass && v != CheckOutcome::Verdict::not_run) {
+        fmt::print("  {} {} / {} ({}): {}\n", c.verdict_text(), scene.name, c.solver,
+                   check_kind_name(c.check.kind), c.detail);
+      }
+    }
+    using V = CheckOutcome::Verdict;
+    if (counts[int(V::pass)] + counts[int(V::fail)] + counts[int(V::missed_open)] +
+            counts[int(V::missed_benchmark)] ==
+        0) {
+      continue;
+    }
+    fmt::print("checks of {}: {} passed, {} failed, {} targets missed, {} not on these levels\n",
+               scene.name, counts[int(V::pass)], counts[int(V::fail)],
+               counts[int(V::missed_open)] + counts[int(V::missed_benchmark)],
+               counts[int(V::not_run)]);
+    failed += counts[int(V::fail)];
+  }
+  return failed;
 }
 
 }  // namespace
@@ -76,6 +128,16 @@ double BenchRow::wall_spread() const {
   const auto [lo, hi] = std::minmax_element(walls.begin(), walls.end());
   return (*hi - *lo) / wall_median();
 }
+bool BenchRow::measured() const {
+  return is_measured(summary, expect);
+}
+bool BenchRow::failed() const {
+  return !measured();
+}
+std::string BenchRow::status_text() const {
+  if (summary.status == "unstable" && measured()) return "unstable (expected)";
+  return summary.status;
+}
 
 std::map<std::string, double> error_metrics(const Summary& s) {
   std::map<std::string, double> out;
@@ -87,9 +149,14 @@ std::map<std::string, double> error_metrics(const Summary& s) {
   return out;
 }
 
+std::map<std::string, double> shared_error_metrics(const Summary& s) {
+  auto out = error_metrics(s);
+  std::erase_if(out, [](const auto& m) { return m.first.find("_native") != std::string::npos; });
+  return out;
+}
+
 int run_bench(const std::vector<std::string>& scene_files, const BenchOptions& o) {
   std::vector<BenchRow> all;
-  bool all_ok = true;
   for (const auto& file : scene_files) {
     const Scene scene = load_scene_file(file, o.overrides);
     std::vector<BenchRow> rows;
@@ -105,9 +172,11 @@ int run_bench(const std::vector<std::string>& scene_files, const BenchOptions& o
         continue;
       }
       const int run_ranks = solver->distributed(scene) ? o.ranks : 1;
+      const SolverBlock* block = scene.solver(name);
       for (int level : levels_to_run(scene, name, o)) {
         BenchRow row;
         row.scene = scene.name, row.solver = name, row.level = level;
+        row.expect = block ? block->expect : "ok";
         for (int k = 0; k < o.repeat; ++k) {
           const auto dir =
               o.out / scene.name / fmt::format("{}-L{}", name, level) / fmt::format("r{}", k);
@@ -118,13 +187,17 @@ int run_bench(const std::vector<std::string>& scene_files, const BenchOptions& o
           if (k == 0) child.extra.push_back(fmt::format("--sample-grid {}", o.sample_grid));
           const Summary s = run_child(child);
           if (k == 0) row.summary = s, row.dir = dir;
-          // An unstable or failed run is not repeated; its cost up to the stop is shown.
           row.walls.push_back(s.wall_seconds);
           row.memories.push_back(s.peak_memory_mb);
+          // A run that stopped as the scene expects is a measured result, repeated like an ok
+          // one; a failed run is not repeated, its cost up to the stop is shown.
           if (s.status != "ok") {
-            fmt::print("  {}: {}\n", s.status, s.message);
-            all_ok = false;
-            break;
+            const bool as_expected = is_measured(s, row.expect);
+            fmt::print("  {}{}: {}\n", s.status, as_expected ? " (expected)" : "", s.message);
+            if (!as_expected) {
+              row.summary = s;  // the row shows the failure, whichever repeat it was
+              break;
+            }
           }
         }
         rows.push_back(std::move(row));
@@ -137,7 +210,11 @@ int run_bench(const std::vector<std::string>& scene_files, const BenchOptions& o
   write_bench_csv(o.out / "bench.csv", all);
   fmt::print("\n{}\nbench.csv: {}\n", bench_table(all), (o.out / "bench.csv").string());
   if (o.figures) draw_figures("bench_figures.py", {(o.out / "bench.csv").string(), o.out.string()});
-  return all_ok ? 0 : 2;
+  const auto failed =
+      std::count_if(all.begin(), all.end(), [](const BenchRow& r) { return r.failed(); });
+  if (failed > 0) fmt::print("{} run(s) failed or stopped unexpectedly\n", failed);
+  const int failed_checks = judge_bench_checks(scene_files, all, o);
+  return failed > 0 || failed_checks > 0 ? 2 : 0;
 }
 
 }  // namespace parallax

@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/run.h"
+#include "core/scales.h"
 #include "validation/registry.h"
 #include "validation/run_metrics.h"
+#include "validation/samples.h"
 
 namespace parallax {
 
@@ -30,16 +33,27 @@ std::vector<LevelRun> run_levels(const Scene& scene, const std::string& solver_n
     options.header = false;
     options.write_fields = fields;
     options.run_metrics = run_metrics;
+    SampleRecorder samples(scene, cross_sample_grid);
+    options.on_output = [&](const Solver& s, double t) { samples.record(s, t); };
     const RunResult r = run(scene, *solver, options);
+    samples.write(r.dir / "samples.csv");
     out.push_back({level, r.summary, r.dir});
   }
   return out;
 }
 
+std::string expected_status(const Scene& scene, const std::string& solver) {
+  const SolverBlock* block = scene.solver(solver);
+  return block ? block->expect : std::string("ok");
+}
+
 CheckOutcome::Verdict CheckOutcome::verdict() const {
-  if (!applicable) return Verdict::not_run;
+  if (!in_plan) return Verdict::not_run;
   if (passed) return Verdict::pass;
-  return check.open.empty() ? Verdict::fail : Verdict::missed_open;
+  if (broken) return Verdict::fail;
+  if (!check.open.empty()) return Verdict::missed_open;
+  if (check.kind == CheckKind::benchmark) return Verdict::missed_benchmark;
+  return Verdict::fail;
 }
 
 const char* CheckOutcome::verdict_text() const {
@@ -50,10 +64,41 @@ const char* CheckOutcome::verdict_text() const {
       return "FAIL";
     case Verdict::missed_open:
       return "MISSED (open target)";
+    case Verdict::missed_benchmark:
+      return "MISSED (benchmark)";
     case Verdict::not_run:
       break;
   }
   return "not run";
+}
+
+double velocity_difference_l2(const Scene& scene, const std::filesystem::path& a,
+                              const std::filesystem::path& b) {
+  if (!std::filesystem::exists(a / "samples.csv") || !std::filesystem::exists(b / "samples.csv"))
+    return NAN;
+  const Samples sa = read_samples(a / "samples.csv"), sb = read_samples(b / "samples.csv");
+  if (sa.points.size() != sb.points.size()) return NAN;
+  const double unit = coefficient_velocity(scene);
+  double worst = NAN;
+  for (std::size_t ka = 0; ka < sa.times.size(); ++ka) {
+    const double t = sa.times[ka];
+    const auto kb = std::find_if(sb.times.begin(), sb.times.end(), [&](double s) {
+      return std::abs(s - t) <= 1e-9 * std::max(1.0, std::abs(t));
+    });
+    if (kb == sb.times.end()) continue;
+    const auto& ub = sb.velocity[static_cast<std::size_t>(kb - sb.times.begin())];
+    double sum = 0.0;
+    long n = 0;
+    for (std::size_t i = 0; i < sa.points.size(); ++i) {
+      if (!sa.velocity[ka][i].allFinite() || !ub[i].allFinite()) continue;
+      sum += (sa.velocity[ka][i] - ub[i]).squaredNorm();
+      ++n;
+    }
+    if (n == 0) continue;
+    const double d = std::sqrt(sum / static_cast<double>(n)) / unit;
+    if (!(d <= worst)) worst = std::isnan(worst) ? d : std::max(worst, d);
+  }
+  return worst;
 }
 
 namespace {
@@ -75,88 +120,187 @@ std::vector<double> abscissae(const Scene& scene, const std::string& solver,
   return dt;
 }
 
-bool selected(const Check& c, int level) {
-  return c.levels.empty() || std::find(c.levels.begin(), c.levels.end(), level) != c.levels.end();
+bool planned(const RunPlan& plan, const std::string& solver, int level) {
+  const auto it = plan.find(solver);
+  return it != plan.end() &&
+         std::find(it->second.begin(), it->second.end(), level) != it->second.end();
 }
 
-CheckOutcome judge_bound(const Check& c, const std::string& solver,
-                         const std::vector<LevelRun>& runs) {
-  CheckOutcome o;
-  o.check = c, o.solver = solver;
-  bool all = true;
-  // How far a value lies on the wrong side of the bounds (a band takes the nearer edge's side).
-  auto excess = [&](double v) {
-    double e = -INFINITY;
-    if (c.below) e = std::max(e, v - *c.below);
-    if (c.above) e = std::max(e, *c.above - v);
-    return e;
-  };
-  double worst = NAN;
-  int worst_level = -1, used = 0;
-  for (int level : c.levels) {
-    all = all &&
-          std::any_of(runs.begin(), runs.end(), [&](const auto& r) { return r.level == level; });
-  }
-  for (const auto& r : runs) {
-    if (!selected(c, r.level)) continue;
-    const auto it = r.summary.metrics.find(c.metric);
-    if (r.summary.status != "ok") {
-      o.applicable = true;
-      o.detail = fmt::format("level {} ended {}: {}", r.level, r.summary.status, r.summary.message);
+std::string bound_text(const Check& c) {
+  if (c.order) return fmt::format(">= {:.3g} (order)", *c.order);
+  if (c.below && c.above) return fmt::format("in [{:.6g}, {:.6g}]", *c.above, *c.below);
+  return c.below ? fmt::format("<= {:.4g}", *c.below) : fmt::format(">= {:.4g}", *c.above);
+}
+
+// One check of one solver: what it needs from the plan, then the runs, then the verdict.
+class Judge {
+ public:
+  Judge(const Scene& scene, const SceneRuns& runs, const RunPlan& plan)
+      : scene_(scene), runs_(runs), plan_(plan) {}
+
+  CheckOutcome operator()(const Check& c, const std::string& solver) const {
+    CheckOutcome o;
+    o.check = c, o.solver = solver;
+    std::vector<int> levels = c.levels;
+    if (levels.empty() && plan_.count(solver)) levels = plan_.at(solver);
+    for (int level : levels) {
+      if (!planned(plan_, solver, level)) {
+        o.detail =
+            fmt::format("needs level {} of {}, which this run plan leaves out", level, solver);
+        return o;
+      }
+    }
+    if (levels.empty()) {
+      o.detail = fmt::format("no level of {} in this run plan", solver);
       return o;
     }
-    if (it == r.summary.metrics.end()) continue;
-    ++used;
-    const double v = it->second;
-    // The first value, then any worse one; a NaN is the worst and stays.
-    const bool first = worst_level < 0;
-    if (first || (!std::isnan(worst) && (std::isnan(v) || excess(v) > excess(worst)))) {
-      worst = v, worst_level = r.level;
+    if (c.order && levels.size() < 2) {
+      o.detail = fmt::format("an order needs two levels of {}; this run plan has {}", solver,
+                             levels.size());
+      return o;
     }
+    int against_level = -1;
+    if (!c.against.empty()) {
+      const auto it = plan_.find(c.against);
+      if (c.against_level) {
+        against_level = *c.against_level;
+      } else if (it != plan_.end() && !it->second.empty()) {
+        against_level = *std::max_element(it->second.begin(), it->second.end());
+      }
+      if (against_level < 0 || !planned(plan_, c.against, against_level)) {
+        o.detail =
+            fmt::format("needs {} level {}, which this run plan leaves out", c.against,
+                        against_level < 0 ? std::string("(any)") : std::to_string(against_level));
+        return o;
+      }
+    }
+    o.in_plan = true;
+    std::vector<LevelRun> chosen;
+    for (int level : levels) {
+      const LevelRun* r = find(solver, level, o);
+      if (!r) return o;
+      chosen.push_back(*r);
+    }
+    const LevelRun* other = c.against.empty() ? nullptr : find(c.against, against_level, o);
+    if (!c.against.empty() && !other) return o;
+    if (c.order) return order(c, solver, chosen, o);
+    return bound(c, chosen, other, o);
   }
-  o.applicable = used > 0 && all;
-  if (!o.applicable) {
-    o.detail = used == 0 ? "no run reported " + c.metric : "not every level it names was run";
+
+ private:
+  // The run of a level that ended as the scene expects, else null with the outcome broken.
+  const LevelRun* find(const std::string& solver, int level, CheckOutcome& o) const {
+    const auto it = runs_.find(solver);
+    const LevelRun* r = nullptr;
+    if (it != runs_.end()) {
+      for (const auto& run : it->second) {
+        if (run.level == level) r = &run;
+      }
+    }
+    o.broken = true;
+    if (!r) {
+      o.detail = fmt::format("{} level {} was not run (no summary)", solver, level);
+      return nullptr;
+    }
+    const std::string expected = expected_status(scene_, solver);
+    if (r->summary.status != expected) {
+      o.detail = fmt::format("{} level {} ended {} (expected {}): {}", solver, level,
+                             r->summary.status, expected, r->summary.message);
+      return nullptr;
+    }
+    o.broken = false;
+    return r;
+  }
+
+  // The metric of a run, or NaN with the outcome broken and saying why.
+  static double metric(const LevelRun& r, const std::string& name, CheckOutcome& o) {
+    const auto it = r.summary.metrics.find(name);
+    if (it == r.summary.metrics.end() || !std::isfinite(it->second)) {
+      o.broken = true;
+      o.detail =
+          it == r.summary.metrics.end()
+              ? fmt::format("{} level {} reports no {}", r.summary.solver, r.level, name)
+              : fmt::format("{} level {}: {} = {}", r.summary.solver, r.level, name, it->second);
+      return NAN;
+    }
+    return it->second;
+  }
+
+  CheckOutcome& order(const Check& c, const std::string& solver,
+                      const std::vector<LevelRun>& chosen, CheckOutcome& o) const {
+    if (chosen.size() < 2) {
+      o.broken = true;
+      o.detail = fmt::format("an order needs two levels, {} run", chosen.size());
+      return o;
+    }
+    for (const auto& r : chosen) {
+      if (!(metric(r, c.metric, o) > 0.0)) {
+        if (!o.broken) o.detail = fmt::format("{} is not positive at level {}", c.metric, r.level);
+        o.broken = true;
+        return o;
+      }
+    }
+    o.value = observed_order(scene_, solver, chosen, c.metric);
+    o.passed = std::isfinite(o.value) && o.value >= *c.order;
+    o.broken = !std::isfinite(o.value);
+    o.detail = fmt::format("observed order of {} = {:.3f} >= {:.3g} over {} levels", c.metric,
+                           o.value, *c.order, chosen.size());
     return o;
   }
-  o.value = worst;
-  o.passed =
-      std::isfinite(worst) && (!c.below || worst <= *c.below) && (!c.above || worst >= *c.above);
-  const std::string bound = c.below && c.above
-                                ? fmt::format("in [{:.6g}, {:.6g}]", *c.above, *c.below)
-                            : c.below ? fmt::format("<= {:.4g}", *c.below)
-                                      : fmt::format(">= {:.4g}", *c.above);
-  o.detail = fmt::format("{} = {:.6g} {} (worst: level {})", c.metric, worst, bound, worst_level);
-  return o;
-}
 
-CheckOutcome judge_order(const Scene& scene, const Check& c, const std::string& solver,
-                         const std::vector<LevelRun>& runs) {
-  CheckOutcome o;
-  o.check = c, o.solver = solver;
-  std::vector<LevelRun> chosen;
-  for (const auto& r : runs) {
-    if (selected(c, r.level)) chosen.push_back(r);
-  }
-  const std::size_t needed = c.levels.empty() ? 2 : c.levels.size();
-  o.applicable = chosen.size() >= std::max<std::size_t>(2, needed);
-  if (!o.applicable) {
+  CheckOutcome& bound(const Check& c, const std::vector<LevelRun>& chosen, const LevelRun* other,
+                      CheckOutcome& o) const {
+    // How far a value lies on the wrong side of the bounds (a band takes the nearer edge's side).
+    auto excess = [&](double v) {
+      double e = -INFINITY;
+      if (c.below) e = std::max(e, v - *c.below);
+      if (c.above) e = std::max(e, *c.above - v);
+      return e;
+    };
+    const bool field = c.metric == "velocity_difference_l2";
+    const double theirs = other && !field ? metric(*other, c.metric, o) : NAN;
+    if (o.broken) return o;
+    int worst_level = -1;
+    for (const auto& r : chosen) {
+      double v = NAN;
+      if (field) {
+        v = velocity_difference_l2(scene_, r.dir, other->dir);
+        if (!std::isfinite(v)) {
+          o.broken = true;
+          o.detail =
+              fmt::format("{} level {} and {} level {} share no sampled velocity ({}, {})",
+                          r.summary.solver, r.level, other->summary.solver, other->level,
+                          (r.dir / "samples.csv").string(), (other->dir / "samples.csv").string());
+          return o;
+        }
+      } else {
+        v = metric(r, c.metric, o);
+        if (o.broken) return o;
+        if (other) v = std::abs(v - theirs) / std::abs(theirs);
+      }
+      if (!std::isfinite(v)) {
+        o.broken = true;
+        o.detail = fmt::format("the relative difference of {} is {} (the other solver's is {})",
+                               c.metric, v, theirs);
+        return o;
+      }
+      if (worst_level < 0 || excess(v) > excess(o.value)) o.value = v, worst_level = r.level;
+    }
+    o.passed = (!c.below || o.value <= *c.below) && (!c.above || o.value >= *c.above);
+    const std::string what =
+        other && !field ? fmt::format("|{0} - {0} of {1} L{2}| / |{1}'s|", c.metric,
+                                      other->summary.solver, other->level)
+        : other ? fmt::format("{} against {} L{}", c.metric, other->summary.solver, other->level)
+                : c.metric;
     o.detail =
-        fmt::format("needs {} levels, {} run", std::max<std::size_t>(2, needed), chosen.size());
+        fmt::format("{} = {:.6g} {} (worst: level {})", what, o.value, bound_text(c), worst_level);
     return o;
   }
-  for (const auto& r : chosen) {
-    if (r.summary.status != "ok") {
-      o.detail = fmt::format("level {} ended {}: {}", r.level, r.summary.status, r.summary.message);
-      return o;
-    }
-  }
-  o.value = observed_order(scene, solver, chosen, c.metric);
-  o.passed = std::isfinite(o.value) && o.value >= *c.order;
-  o.detail = fmt::format("observed order of {} = {:.3f} >= {:.3g} over {} levels", c.metric,
-                         o.value, *c.order, chosen.size());
-  return o;
-}
+
+  const Scene& scene_;
+  const SceneRuns& runs_;
+  const RunPlan& plan_;
+};
 
 }  // namespace
 
@@ -179,20 +323,13 @@ double observed_order(const Scene& scene, const std::string& solver,
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-std::vector<CheckOutcome> judge_checks(const Scene& scene,
-                                       const std::map<std::string, std::vector<LevelRun>>& runs) {
+std::vector<CheckOutcome> judge_checks(const Scene& scene, const SceneRuns& runs,
+                                       const RunPlan& plan) {
+  const Judge judge(scene, runs, plan);
   std::vector<CheckOutcome> out;
   for (const auto& c : scene.checks) {
-    for (const auto& [solver, solver_runs] : runs) {
-      if (!c.solvers.empty() &&
-          std::find(c.solvers.begin(), c.solvers.end(), solver) == c.solvers.end()) {
-        continue;
-      }
-      CheckOutcome o = c.order ? judge_order(scene, c, solver, solver_runs)
-                               : judge_bound(c, solver, solver_runs);
-      // A check without a solver list applies to the solvers that report its metric.
-      if (c.solvers.empty() && !o.applicable) continue;
-      out.push_back(o);
+    for (const auto& solver : c.solvers) {
+      if (plan.count(solver)) out.push_back(judge(c, solver));
     }
   }
   return out;

@@ -37,10 +37,9 @@ std::vector<std::string> scene_files(const ReportOptions& o) {
 // The solvers a scene's checks concern, in registry order.
 std::vector<std::string> checked_solvers(const Scene& scene, const ReportOptions& o) {
   std::set<std::string> named;
-  bool any = false;
   for (const auto& c : scene.checks) {
-    if (c.solvers.empty()) any = true;
     named.insert(c.solvers.begin(), c.solvers.end());
+    if (!c.against.empty()) named.insert(c.against);
   }
   std::vector<std::string> out;
   for (const auto& name : solver_names()) {
@@ -50,9 +49,7 @@ std::vector<std::string> checked_solvers(const Scene& scene, const ReportOptions
     }
     const SolverBlock* block = scene.solver(name);
     const bool has_levels = block && !block->levels.empty();
-    if (has_levels && (named.count(name) || (any && make_solver(name)->supports(scene).ok))) {
-      out.push_back(name);
-    }
+    if (has_levels && named.count(name)) out.push_back(name);
   }
   return out;
 }
@@ -90,6 +87,7 @@ void draw_scene_figures(SceneReport& r, const ReportOptions& o) {
       BenchRow row;
       row.scene = r.scene.name, row.solver = solver, row.level = run.level,
       row.summary = run.summary;
+      row.expect = expected_status(r.scene, solver);
       row.walls = {run.summary.wall_seconds};
       row.memories = {run.summary.peak_memory_mb};
       row.dir = run.dir;
@@ -110,8 +108,10 @@ SceneReport report_scene(const std::string& file, const ReportOptions& o) {
   const auto runs_root = (o.from.empty() ? o.out / "runs" : o.from / "runs") / r.scene.name;
   for (const auto& solver : checked_solvers(r.scene, o)) {
     for (int level : report_levels(r.scene, solver, o.quick)) {
-      ChildRun child{file, solver,         level, runs_root / fmt::format("{}-L{}", solver, level),
-                     {},   {"--no-fields"}};
+      ChildRun child{file,  solver,
+                     level, runs_root / fmt::format("{}-L{}", solver, level),
+                     {},    {"--no-fields", fmt::format("--sample-grid {}", cross_sample_grid)}};
+      r.plan[solver].push_back(level);
       r.commands.push_back(run_command(child));
       Summary s;
       if (o.from.empty()) {
@@ -121,13 +121,17 @@ SceneReport report_scene(const std::string& file, const ReportOptions& o) {
       } else if (std::filesystem::exists(child.dir / "summary.json")) {
         s = read_summary(child.dir / "summary.json");
       } else {
+        r.missing.push_back(child.dir.string());
         continue;
       }
-      if (s.status != "ok") fmt::print("  {}: {}\n", s.status, s.message);
+      if (s.status != "ok") {
+        const bool expected = s.status == expected_status(r.scene, solver);
+        fmt::print("  {}{}: {}\n", s.status, expected ? " (as the scene expects)" : "", s.message);
+      }
       r.runs[solver].push_back({level, s, child.dir});
     }
   }
-  r.outcomes = judge_checks(r.scene, r.runs);
+  r.outcomes = judge_checks(r.scene, r.runs, r.plan);
   observe_orders(r);
   draw_scene_figures(r, o);
   return r;
@@ -140,7 +144,26 @@ int SceneReport::count(CheckOutcome::Verdict v) const {
                                         [v](const auto& c) { return c.verdict() == v; }));
 }
 
+int SceneReport::count(CheckOutcome::Verdict v, CheckKind kind) const {
+  return static_cast<int>(std::count_if(outcomes.begin(), outcomes.end(), [&](const auto& c) {
+    return c.verdict() == v && c.check.kind == kind;
+  }));
+}
+
+int SceneReport::validation(CheckOutcome::Verdict v) const {
+  return count(v, CheckKind::reference) + count(v, CheckKind::cross);
+}
+
+int SceneReport::judged() const {
+  return static_cast<int>(outcomes.size()) - skipped();
+}
+
 int run_report(const ReportOptions& o) {
+  if (!o.from.empty() && !std::filesystem::is_directory(o.from)) {
+    fmt::print(stderr, "report: --from {}: no such directory (it should hold runs/<scene>/...)\n",
+               o.from.string());
+    return 2;
+  }
   std::filesystem::create_directories(o.out);
   std::vector<SceneReport> scenes;
   for (const auto& file : scene_files(o)) {
@@ -150,19 +173,44 @@ int run_report(const ReportOptions& o) {
   }
   write_report_html(o.out / "index.html", scenes, o);
   write_report_markdown(o.out / "summary.md", scenes, o);
-  int failed = 0, passed = 0, open = 0;
+  int failed = 0, judged = 0, missing = 0;
   for (const auto& s : scenes) {
-    failed += s.failed(), passed += s.passed(), open += s.missed_open();
+    failed += s.failed(), judged += s.judged();
     for (const auto& c : s.outcomes) {
-      if (c.applicable && !c.passed) {
-        fmt::print("{} {} / {}: {}{}\n", c.verdict_text(), s.scene.name, c.solver, c.detail,
+      const auto v = c.verdict();
+      if (v != CheckOutcome::Verdict::pass && v != CheckOutcome::Verdict::not_run) {
+        fmt::print("{} {} / {} ({}): {}{}\n", c.verdict_text(), s.scene.name, c.solver,
+                   check_kind_name(c.check.kind), c.detail,
                    c.check.open.empty() ? "" : " [" + c.check.open + "]");
       }
     }
+    for (const auto& dir : s.missing) fmt::print("MISSING run {}: no summary.json\n", dir);
+    missing += static_cast<int>(s.missing.size());
   }
-  fmt::print("report: {} checks passed, {} failed, {} open targets missed; {}\n", passed, failed,
-             open, (o.out / "index.html").string());
-  return failed == 0 ? 0 : 2;
+  for (int k = 0; k <= static_cast<int>(CheckKind::benchmark); ++k) {
+    const auto kind = static_cast<CheckKind>(k);
+    int pass = 0, fail = 0, open = 0, bench = 0;
+    for (const auto& s : scenes) {
+      pass += s.count(CheckOutcome::Verdict::pass, kind);
+      fail += s.count(CheckOutcome::Verdict::fail, kind);
+      open += s.count(CheckOutcome::Verdict::missed_open, kind);
+      bench += s.count(CheckOutcome::Verdict::missed_benchmark, kind);
+    }
+    if (pass + fail + open + bench == 0) continue;
+    fmt::print("report: {:>9} checks: {} passed, {} failed{}{}\n", check_kind_name(kind), pass,
+               fail, open ? fmt::format(", {} open targets missed", open) : "",
+               bench ? fmt::format(", {} benchmark targets missed", bench) : "");
+  }
+  int vpass = 0, vfail = 0;
+  for (const auto& s : scenes) {
+    vpass += s.validation(CheckOutcome::Verdict::pass);
+    vfail += s.validation(CheckOutcome::Verdict::fail);
+  }
+  fmt::print("report: validation (reference and cross): {} passed, {} failed; {}\n", vpass, vfail,
+             (o.out / "index.html").string());
+  if (judged == 0) fmt::print("report: FAIL: no check was judged\n");
+  if (missing > 0) fmt::print("report: FAIL: {} runs it was to read are missing\n", missing);
+  return failed == 0 && judged > 0 && missing == 0 ? 0 : 2;
 }
 
 }  // namespace parallax

@@ -27,19 +27,26 @@ struct ReportOptions {
 struct SceneReport {
   Scene scene;
   std::string file;
-  std::map<std::string, std::vector<LevelRun>> runs;
+  RunPlan plan;  // what this report set out to run (or read) per solver
+  SceneRuns runs;
+  std::vector<std::string> missing;  // runs asked for with no summary (their directories)
   std::vector<CheckOutcome> outcomes;
   std::map<std::string, std::map<std::string, double>> orders;  // solver -> metric -> order
   std::vector<std::string> commands;
   std::vector<std::string> figures;  // file names inside the report folder
   int count(CheckOutcome::Verdict v) const;
+  int count(CheckOutcome::Verdict v, CheckKind kind) const;
+  // Judged (in the plan) checks of the validation kinds (reference and cross) with verdict v.
+  int validation(CheckOutcome::Verdict v) const;
+  int judged() const;  // checks in the plan, of every kind
   int passed() const { return count(CheckOutcome::Verdict::pass); }
   int failed() const { return count(CheckOutcome::Verdict::fail); }
   int missed_open() const { return count(CheckOutcome::Verdict::missed_open); }
   int skipped() const { return count(CheckOutcome::Verdict::not_run); }
 };
 
-// Returns the exit code: 0 when every applicable check passed, 2 when one failed.
+// Returns the exit code: 0 when every check in the plan passed (or missed an open or benchmark
+// target), 2 when one failed, when no check was judged, or when a run it was to read is missing.
 int run_report(const ReportOptions& options);
 
 void write_report_html(const std::filesystem::path& file, const std::vector<SceneReport>& scenes,

@@ -1,6 +1,7 @@
 // The report's pages: index.html for people, summary.md for a pull request or a terminal.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -63,27 +64,116 @@ std::string bound_text(const Check& c) {
   return c.below ? fmt::format("&le; {:g}", *c.below) : fmt::format("&ge; {:g}", *c.above);
 }
 
-std::string checks_table(const SceneReport& r) {
-  std::string out =
-      "<table><tr><th>solver</th><th>metric</th><th>levels</th><th>tolerance</th>"
-      "<th>measured</th><th>result</th><th>what it checks</th></tr>\n";
+const std::map<CheckOutcome::Verdict, const char*>& verdict_css() {
+  static const std::map<CheckOutcome::Verdict, const char*> css = {
+      {CheckOutcome::Verdict::pass, "pass"},
+      {CheckOutcome::Verdict::fail, "fail"},
+      {CheckOutcome::Verdict::missed_open, "open"},
+      {CheckOutcome::Verdict::missed_benchmark, "open"},
+      {CheckOutcome::Verdict::not_run, "skip"}};
+  return css;
+}
+
+const char* kind_heading(CheckKind kind) {
+  switch (kind) {
+    case CheckKind::reference:
+      return "Reference checks: against analytic or published data";
+    case CheckKind::cross:
+      return "Cross checks: solver against solver on this scene";
+    case CheckKind::residual:
+      return "Residual checks: a solver's own constraint (not counted as validation)";
+    case CheckKind::health:
+      return "Health checks: the run's own soundness (not counted as validation)";
+    case CheckKind::benchmark:
+      break;
+  }
+  return "Benchmarks: machine-dependent throughput, reported and never failing";
+}
+
+std::string checks_table(const SceneReport& r, CheckKind kind) {
+  std::string rows;
   for (const auto& c : r.outcomes) {
-    const std::string levels =
+    if (c.check.kind != kind) continue;
+    std::string levels =
         c.check.levels.empty() ? "all run" : fmt::format("{}", fmt::join(c.check.levels, ", "));
-    static const std::map<CheckOutcome::Verdict, const char*> css = {
-        {CheckOutcome::Verdict::pass, "pass"},
-        {CheckOutcome::Verdict::fail, "fail"},
-        {CheckOutcome::Verdict::missed_open, "open"},
-        {CheckOutcome::Verdict::not_run, "skip"}};
+    if (!c.check.against.empty()) {
+      levels += fmt::format(" vs {} {}", c.check.against,
+                            c.check.against_level ? std::to_string(*c.check.against_level)
+                                                  : std::string("(finest run)"));
+    }
     const std::string open = c.check.open.empty() ? "" : " [" + c.check.open + "]";
-    const std::string result =
-        fmt::format("<td class={}>{}{}</td>", css.at(c.verdict()), c.verdict_text(), escape(open));
-    out += fmt::format(
+    const std::string result = fmt::format("<td class={}>{}{}</td>", verdict_css().at(c.verdict()),
+                                           c.verdict_text(), escape(open));
+    rows += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>{}<td>{}</td></tr>\n", c.solver,
         c.check.metric, levels, bound_text(c.check), escape(c.detail), result,
         escape(c.check.about));
   }
-  return out + "</table>\n";
+  if (rows.empty()) return "";
+  return fmt::format(
+      "<h4>{}</h4>\n<table><tr><th>solver</th><th>metric</th><th>levels</th><th>tolerance</th>"
+      "<th>measured</th><th>result</th><th>what it checks</th></tr>\n{}</table>\n",
+      kind_heading(kind), rows);
+}
+
+// Per metric of the scene's cross checks: a solver x solver matrix of the measured differences
+// with their bounds (rows: the solver judged, columns: the one it is compared with).
+std::string cross_matrices(const SceneReport& r) {
+  std::map<std::string, std::map<std::pair<std::string, std::string>, const CheckOutcome*>> cells;
+  std::map<std::string, std::vector<std::string>> rows, cols;
+  auto add = [](std::vector<std::string>& v, const std::string& x) {
+    if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+  };
+  for (const auto& c : r.outcomes) {
+    if (c.check.kind != CheckKind::cross) continue;
+    cells[c.check.metric][{c.solver, c.check.against}] = &c;
+    add(rows[c.check.metric], c.solver);
+    add(cols[c.check.metric], c.check.against);
+  }
+  std::string out;
+  for (const auto& [metric, by_pair] : cells) {
+    out += fmt::format("<p><b>{}</b>{}</p>\n<table><tr><th></th>", metric,
+                       metric == "velocity_difference_l2"
+                           ? ": largest RMS velocity difference over the shared output times, in "
+                             "units of the scene's velocity"
+                           : ": relative difference of the two solvers' values");
+    for (const auto& b : cols[metric]) out += fmt::format("<th>against {}</th>", b);
+    out += "</tr>\n";
+    for (const auto& a : rows[metric]) {
+      out += fmt::format("<tr><th>{}</th>", a);
+      for (const auto& b : cols[metric]) {
+        const auto it = by_pair.find({a, b});
+        if (it == by_pair.end()) {
+          out += "<td>-</td>";
+          continue;
+        }
+        const CheckOutcome& c = *it->second;
+        const std::string value = c.in_plan && std::isfinite(c.value)
+                                      ? fmt::format("{:.3g}", c.value)
+                                      : std::string(c.in_plan ? "missing" : "not run");
+        out += fmt::format("<td class={}>{} ({})</td>", verdict_css().at(c.verdict()), value,
+                           bound_text(c.check));
+      }
+      out += "</tr>\n";
+    }
+    out += "</table>\n";
+  }
+  return out;
+}
+
+std::string tally(const SceneReport& r) {
+  using V = CheckOutcome::Verdict;
+  std::string out =
+      fmt::format("validation {} passed, {} failed", r.validation(V::pass), r.validation(V::fail));
+  const int other_pass = r.passed() - r.validation(V::pass),
+            other_fail = r.failed() - r.validation(V::fail);
+  if (other_pass + other_fail > 0) {
+    out += fmt::format("; residual/health {} passed, {} failed", other_pass, other_fail);
+  }
+  if (r.missed_open()) out += fmt::format("; {} open targets missed", r.missed_open());
+  if (r.skipped()) out += fmt::format("; {} not run", r.skipped());
+  if (!r.missing.empty()) out += fmt::format("; {} runs missing", r.missing.size());
+  return out;
 }
 
 std::string runs_table(const SceneReport& r) {
@@ -123,16 +213,25 @@ std::string orders_table(const SceneReport& r) {
 
 std::string scene_section(const SceneReport& r) {
   const Scene& s = r.scene;
-  std::string out = fmt::format(
-      "<h2 id=\"{0}\">{0} <span class=tally>{1} passed, {2} failed, {5} open targets missed, {3} "
-      "not run</span></h2>\n<p>{4}</p>\n",
-      s.name, r.passed(), r.failed(), r.skipped(), escape(s.about), r.missed_open());
+  std::string out =
+      fmt::format("<h2 id=\"{0}\">{0} <span class=tally>{1}</span></h2>\n<p>{2}</p>\n", s.name,
+                  tally(r), escape(s.about));
   out += fmt::format("<p><b>Reference:</b> {}. <b>Scene:</b> <code>{}</code></p>\n",
                      escape(s.reference.source.empty() ? "none stated" : s.reference.source),
                      escape(r.file));
   out += "<details><summary>dimensionless groups</summary><pre>" + escape(describe_groups(s)) +
          "</pre></details>\n";
-  out += "<h3>Checks</h3>\n" + checks_table(r);
+  out += "<h3>Checks</h3>\n";
+  for (int k = 0; k <= static_cast<int>(CheckKind::benchmark); ++k) {
+    out += checks_table(r, static_cast<CheckKind>(k));
+  }
+  if (const std::string m = cross_matrices(r); !m.empty()) {
+    out += "<h3>Solver against solver</h3>\n" + m;
+  }
+  if (!r.missing.empty()) {
+    out += "<p class=fail>Runs asked for and missing: " +
+           escape(fmt::format("{}", fmt::join(r.missing, ", "))) + "</p>\n";
+  }
   out += "<h3>Observed convergence orders</h3>\n" + orders_table(r);
   out += "<h3>Runs</h3>\n" + runs_table(r);
   if (!r.figures.empty()) out += "<h3>Figures</h3>\n";
@@ -140,6 +239,49 @@ std::string scene_section(const SceneReport& r) {
   out += "<h3>Regenerate</h3>\n<pre>";
   for (const auto& c : r.commands) out += escape(c) + "\n";
   return out + "</pre>\n";
+}
+
+// Per scene and in total, the verdicts of each kind of check (validation: reference and cross).
+std::string totals_table(const std::vector<SceneReport>& scenes) {
+  using V = CheckOutcome::Verdict;
+  std::string out =
+      "<table><tr><th rowspan=2>scene</th><th colspan=2>reference</th><th colspan=2>cross</th>"
+      "<th colspan=2>residual</th><th colspan=2>health</th><th>benchmark</th>"
+      "<th rowspan=2>open targets missed</th><th rowspan=2>not run</th>"
+      "<th rowspan=2>runs missing</th></tr>\n<tr>";
+  for (int k = 0; k < 4; ++k) out += "<th>passed</th><th>failed</th>";
+  out += "<th>passed / missed</th></tr>\n";
+  auto row = [](const std::string& name, auto count, int open, int skipped, std::size_t missing) {
+    std::string line = "<tr><td>" + name + "</td>";
+    for (int k = 0; k < 4; ++k) {
+      const int fail = count(V::fail, static_cast<CheckKind>(k));
+      line += fmt::format("<td>{}</td><td{}>{}</td>", count(V::pass, static_cast<CheckKind>(k)),
+                          fail ? " class=fail" : "", fail);
+    }
+    line += fmt::format("<td>{} / {}</td><td{}>{}</td><td>{}</td><td{}>{}</td></tr>\n",
+                        count(V::pass, CheckKind::benchmark),
+                        count(V::missed_benchmark, CheckKind::benchmark), open ? " class=open" : "",
+                        open, skipped, missing ? " class=fail" : "", missing);
+    return line;
+  };
+  int open = 0, skipped = 0;
+  std::size_t missing = 0;
+  for (const auto& r : scenes) {
+    out += row(
+        fmt::format("<a href=\"#{0}\">{0}</a>", r.scene.name),
+        [&](V v, CheckKind k) { return r.count(v, k); }, r.missed_open(), r.skipped(),
+        r.missing.size());
+    open += r.missed_open(), skipped += r.skipped(), missing += r.missing.size();
+  }
+  out += row(
+      "<b>total</b>",
+      [&](V v, CheckKind k) {
+        int n = 0;
+        for (const auto& r : scenes) n += r.count(v, k);
+        return n;
+      },
+      open, skipped, missing);
+  return out + "</table>\n";
 }
 
 }  // namespace
@@ -164,18 +306,8 @@ void write_report_html(const std::filesystem::path& file, const std::vector<Scen
   out << "<p>Figures: "
       << (python ? "matplotlib, run by " + *python : "none (no Python with matplotlib)")
       << ". Regenerate the whole page with <code>parallax report" << (o.quick ? " --quick" : "")
-      << " --out " << escape(o.out.string())
-      << "</code>.</p>\n<table><tr><th>scene</th><th>passed</th>"
-      << "<th>failed</th><th>open targets missed</th><th>not run</th></tr>\n";
-  for (const auto& r : scenes) {
-    out << fmt::format(
-        "<tr><td><a "
-        "href=\"#{0}\">{0}</a></td><td>{1}</td><td{4}>{2}</td><td{6}>{5}</td><td>{3}</td>"
-        "</tr>\n",
-        r.scene.name, r.passed(), r.failed(), r.skipped(), r.failed() ? " class=fail" : "",
-        r.missed_open(), r.missed_open() ? " class=open" : "");
-  }
-  out << "</table>\n";
+      << " --out " << escape(o.out.string()) << "</code>.</p>\n"
+      << totals_table(scenes);
   for (const auto& r : scenes) out << scene_section(r);
   out << "</body></html>\n";
 }
@@ -185,19 +317,18 @@ void write_report_markdown(const std::filesystem::path& file,
   std::ofstream out(file);
   out << "# Parallax validation report (" << (o.quick ? "quick" : "full") << ", " << now_text()
       << ")\n\n"
-      << "| scene | passed | failed | open targets missed | not run |\n|---|---|---|---|---|\n";
-  for (const auto& r : scenes) {
-    out << fmt::format("| {} | {} | {} | {} | {} |\n", r.scene.name, r.passed(), r.failed(),
-                       r.missed_open(), r.skipped());
-  }
+      << "| scene | checks |\n|---|---|\n";
+  for (const auto& r : scenes) out << fmt::format("| {} | {} |\n", r.scene.name, tally(r));
   out << "\n";
   for (const auto& r : scenes) {
     for (const auto& c : r.outcomes) {
-      if (!c.applicable) continue;
+      if (c.verdict() == CheckOutcome::Verdict::not_run) continue;
       const std::string result = c.passed ? "pass" : fmt::format("**{}**", c.verdict_text());
-      out << fmt::format("- {} {} / {}: {}{}\n", result, r.scene.name, c.solver, c.detail,
+      out << fmt::format("- {} {} / {} ({}): {}{}\n", result, r.scene.name, c.solver,
+                         check_kind_name(c.check.kind), c.detail,
                          c.check.open.empty() ? "" : " [" + c.check.open + "]");
     }
+    for (const auto& dir : r.missing) out << fmt::format("- **MISSING** run {}\n", dir);
   }
 }
 

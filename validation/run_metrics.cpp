@@ -9,6 +9,7 @@
 #include "core/analytic/exact_flow.h"
 #include "core/analytic/gerstner.h"
 #include "core/analytic/taylor_green.h"
+#include "core/nan_max.h"
 #include "core/scales.h"
 #include "validation/reference_data.h"
 
@@ -39,36 +40,35 @@ double deviation_along(const Scene& s, const Solver& solver, const Table& table,
   const double lid = velocity_scale(s);
   double worst = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    worst = std::max(worst, std::abs(u[i][vertical ? 0 : 1] / lid - ref[i]));
+    worst = max_or_nan(worst, std::abs(u[i][vertical ? 0 : 1] / lid - ref[i]));
   }
   return worst;
 }
 
+}  // namespace
+
 void gerstner_gauges(const Scene& s, const MonitorLog& log, Metrics& m) {
+  if (s.monitor.gauges.empty()) return;
   const Gerstner wave = Gerstner::from_scene(s);
   const auto t = log.column("t");
-  double worst = 0.0, period_error = 0.0;
+  double worst = t.empty() ? NAN : 0.0, period_error = worst;
   for (const auto& g : s.monitor.gauges) {
     const auto eta = log.column("gauge_" + g.name);
-    if (eta.empty() ||
-        std::any_of(eta.begin(), eta.end(), [](double v) { return std::isnan(v); })) {
-      return;
+    if (eta.size() != t.size()) worst = period_error = NAN;
+    for (std::size_t i = 0; i < std::min(t.size(), eta.size()); ++i) {
+      worst = max_or_nan(worst, std::abs(eta[i] - wave.surface_elevation(g.x, t[i])));
     }
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      worst = std::max(worst, std::abs(eta[i] - wave.surface_elevation(g.x, t[i])));
-    }
-    const double period = crossing_period(t, eta);
-    period_error = std::max(period_error, std::abs(wave.period() / period - 1.0));
+    period_error =
+        max_or_nan(period_error, std::abs(wave.period() / crossing_period(t, eta) - 1.0));
   }
-  if (s.monitor.gauges.empty()) return;
-  m.emplace("surface_elevation_error", worst / wave.amplitude());
-  if (std::isfinite(period_error)) m.emplace("phase_speed_error", period_error);
+  m["surface_elevation_error"] = worst / wave.amplitude();
+  m["phase_speed_error"] = period_error;
 }
 
 void dam_break_front(const Scene& s, const MonitorLog& log, Metrics& m) {
   const auto* column = s.initial_as<ColumnState>();
   const auto front = log.column("front_position");
-  if (!column || front.empty() || !s.reference.dam_break) return;
+  if (!column || !s.reference.dam_break) return;
   const double width = column->hi[0] - column->lo[0], g = s.gravity->norm();
   std::vector<double> big_t, z;
   for (double t : log.column("t")) big_t.push_back(t * std::sqrt(2.0 * g / width));
@@ -76,19 +76,19 @@ void dam_break_front(const Scene& s, const MonitorLog& log, Metrics& m) {
   std::vector<std::string> sets;
   if (*s.reference.dam_break != "martin_moyce") sets.push_back("koshizuka_oka_1996");
   if (*s.reference.dam_break != "koshizuka_oka") sets.push_back("martin_moyce_1952");
-  double worst = 0.0;
+  // A reference point the record does not reach (or a record without the front) makes the error
+  // unknown: NaN, not the largest of the points that were reached.
+  double worst = z.size() == big_t.size() ? 0.0 : NAN;
   for (const auto& set : sets) {
     const Table ref = read_table(reference_dir() / ("dam_break_front_" + set + ".csv"));
     const auto rt = ref.column("T"), rz = ref.column("Z");
     for (std::size_t i = 0; i < rt.size(); ++i) {
       if (rt[i] <= 0.0 || rt[i] > 2.5 + 1e-9) continue;
-      worst = std::max(worst, std::abs(interpolate(big_t, z, rt[i]) / rz[i] - 1.0));
+      worst = max_or_nan(worst, std::abs(interpolate(big_t, z, rt[i]) / rz[i] - 1.0));
     }
   }
-  m.emplace("front_position_error_max", worst);
+  m["front_position_error_max"] = worst;
 }
-
-}  // namespace
 
 double crossing_period(const std::vector<double>& t, const std::vector<double>& x) {
   if (x.size() < 3) return NAN;
@@ -110,44 +110,78 @@ double ghia_max_deviation(const Scene& s, const Solver& solver) {
                   deviation_along(s, solver, v, false, column));
 }
 
-double velocity_error_l2_sampled(const Scene& s, const Solver& solver, int n) {
+std::vector<Vec> fluid_samples(const Scene& s, int n, double t) {
   const auto flow = make_exact_flow(s);
+  const Vec margin(0.0, s.domain.length(1) / n, 0.0);
   std::vector<Vec> points;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       const Vec x = box_point(s, (i + 0.5) / n, (j + 0.5) / n);
-      if (flow->in_fluid(x, solver.time())) points.push_back(x);
+      if (!flow || (flow->in_fluid(x, t) && flow->in_fluid(x + margin, t))) points.push_back(x);
     }
   }
+  return points;
+}
+
+double velocity_error_l2_sampled(const Scene& s, const Solver& solver, int n) {
+  const auto flow = make_exact_flow(s);
+  const double t = solver.time();
+  const std::vector<Vec> points = fluid_samples(s, n, t);
   std::vector<Vec> u(points.size());
   solver.sample_velocity(points, u);
   double err = 0.0, norm = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec exact = flow->velocity(points[i], solver.time());
+    const Vec exact = flow->velocity(points[i], t);
     err += (u[i] - exact).squaredNorm();
     norm += exact.squaredNorm();
   }
-  return norm > 0.0 ? std::sqrt(err / norm)
-                    : std::sqrt(err / std::max<std::size_t>(1, points.size()));
+  if (points.empty()) return NAN;
+  return norm > 0.0 ? std::sqrt(err / norm) : std::sqrt(err / static_cast<double>(points.size()));
 }
+
+namespace {
+
+double sampled_kinetic_energy(const std::vector<Vec>& u) {
+  double sum = 0.0;
+  for (const Vec& v : u) sum += 0.5 * v.squaredNorm();
+  return u.empty() ? NAN : sum / static_cast<double>(u.size());
+}
+
+void taylor_green_decay(const Scene& s, const Solver& solver, const MonitorLog& log, Metrics& m) {
+  const TaylorGreen tg = TaylorGreen::from_scene(s);
+  const double exact_rate = 4.0 * *s.fluid.viscosity * tg.wavenumber() * tg.wavenumber();
+  const auto t = log.column("t"), e = log.column("kinetic_energy");
+  if (t.size() < 2 || !(t.back() > t.front())) return;
+  const double span = t.back() - t.front();
+  // Shared: the solver's velocity sampled at the end on the common points, against the exact
+  // initial field on the same points (every solver starts from it).
+  const auto flow = make_exact_flow(s);
+  const std::vector<Vec> points = fluid_samples(s, 64, solver.time());
+  std::vector<Vec> u(points.size()), u0(points.size());
+  solver.sample_velocity(points, u);
+  for (std::size_t i = 0; i < points.size(); ++i) u0[i] = flow->velocity(points[i], t.front());
+  const double rate = -std::log(sampled_kinetic_energy(u) / sampled_kinetic_energy(u0)) /
+                      (solver.time() - t.front());
+  m["kinetic_energy_decay_rate"] = rate;
+  m["kinetic_energy_decay_error"] = std::abs(rate / exact_rate - 1.0);
+  // Native: the solver's own kinetic energy (monitor.csv), first row to last.
+  const double native = -std::log(e.back() / e.front()) / span;
+  m["kinetic_energy_decay_rate_native"] = native;
+  m["kinetic_energy_decay_error_native"] = std::abs(native / exact_rate - 1.0);
+}
+
+}  // namespace
 
 Metrics run_metrics(const Scene& s, const Solver& solver, const MonitorLog& log) {
   Metrics m = solver.metrics();
-  if (s.reference.ghia) m.emplace("ghia_max_deviation", ghia_max_deviation(s, solver));
+  if (s.reference.ghia) m["ghia_max_deviation"] = ghia_max_deviation(s, solver);
+  // The shared estimators: one formula on the same points and times for every solver, replacing
+  // any value a solver reports under the same name (its own estimator is named *_native).
   const bool exact = solver.name() == "exact";
-  if (!exact && make_exact_flow(s) && !m.count("velocity_error_l2")) {
-    m.emplace("velocity_error_l2", velocity_error_l2_sampled(s, solver, 64));
+  if (!exact && make_exact_flow(s)) {
+    m["velocity_error_l2"] = velocity_error_l2_sampled(s, solver, 64);
   }
-  if (s.initial_as<TaylorGreenState>() && s.fluid.viscous()) {
-    const auto t = log.column("t"), e = log.column("kinetic_energy");
-    if (t.size() >= 2 && t.back() > 0 && e.front() > 0 && e.back() > 0) {
-      const TaylorGreen tg = TaylorGreen::from_scene(s);
-      const double exact_rate = 4.0 * *s.fluid.viscosity * tg.wavenumber() * tg.wavenumber();
-      const double rate = -std::log(e.back() / e.front()) / (t.back() - t.front());
-      m.emplace("kinetic_energy_decay_rate", rate);
-      m.emplace("kinetic_energy_decay_error", std::abs(rate / exact_rate - 1.0));
-    }
-  }
+  if (s.initial_as<TaylorGreenState>() && s.fluid.viscous()) taylor_green_decay(s, solver, log, m);
   if (s.initial_as<GerstnerState>() && !exact) gerstner_gauges(s, log, m);
   dam_break_front(s, log, m);
   return m;

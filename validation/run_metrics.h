@@ -1,7 +1,10 @@
 #pragma once
 // Metrics computed from a whole run rather than by a solver: the time series of monitor.csv against
-// exact solutions and published data, and velocities sampled through Solver::sample_velocity (so
-// that they mean the same for every solver). A metric the solver reports itself is not recomputed.
+// exact solutions and published data, and velocities sampled through Solver::sample_velocity. The
+// names the bench compares across solvers (velocity_error_l2, kinetic_energy_decay_error,
+// phase_speed_error, surface_elevation_error) are computed here only, by one formula on the same
+// points and times for every solver; a solver's own estimator of such a quantity is named
+// *_native. A metric that cannot be computed is NaN, never 0.
 #include "core/monitor.h"
 #include "core/scene.h"
 #include "core/solver.h"
@@ -12,8 +15,19 @@ Metrics run_metrics(const Scene& scene, const Solver& solver, const MonitorLog& 
 
 // Pieces, exposed for tests.
 double ghia_max_deviation(const Scene& scene, const Solver& solver);
+// The common sample points: the cell centres of an n x n grid of the box that lie in the exact
+// flow's fluid at time t, and still do one sample spacing higher (so that a solver whose free
+// surface differs from the exact one by less than that has fluid there too).
+std::vector<Vec> fluid_samples(const Scene& scene, int n, double t);
+// Relative L2 error of the solver's velocity on fluid_samples(n) at the solver's time.
 double velocity_error_l2_sampled(const Scene& scene, const Solver& solver, int samples_per_axis);
 // Mean period of the upward zero crossings of x(t) - mean(x); NaN with fewer than two crossings.
 double crossing_period(const std::vector<double>& t, const std::vector<double>& x);
+// surface_elevation_error and phase_speed_error from the monitored gauges (NaN when a gauge is
+// missing, holds NaN or crosses its mean fewer than twice).
+void gerstner_gauges(const Scene& scene, const MonitorLog& log, Metrics& m);
+// front_position_error_max against the scene's dam-break data up to T = 2.5 (NaN when the record
+// does not reach a reference time).
+void dam_break_front(const Scene& scene, const MonitorLog& log, Metrics& m);
 
 }  // namespace parallax

@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/parallel.h"
@@ -69,10 +71,16 @@ Samples read_samples(const std::filesystem::path& csv) {
 
 namespace {
 
-int closest(const std::vector<double>& times, double t) {
-  int best = -1;
-  for (std::size_t k = 0; k < times.size(); ++k) {
-    if (best < 0 || std::abs(times[k] - t) < std::abs(times[best] - t)) best = static_cast<int>(k);
+// The index in `a` and in `b` of the time both share (to 1e-9 relative) that is closest to t.
+std::pair<int, int> closest_shared(const std::vector<double>& a, const std::vector<double>& b,
+                                   double t) {
+  std::pair<int, int> best = {-1, -1};
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      if (std::abs(a[i] - b[j]) > 1e-9 * std::max(1.0, std::abs(a[i]))) continue;
+      if (best.first < 0 || std::abs(a[i] - t) < std::abs(a[best.first] - t))
+        best = {static_cast<int>(i), static_cast<int>(j)};
+    }
   }
   return best;
 }
@@ -80,9 +88,8 @@ int closest(const std::vector<double>& times, double t) {
 }  // namespace
 
 double relative_l2_difference(const Samples& a, const Samples& b, double t) {
-  const int ka = closest(a.times, t), kb = closest(b.times, t);
+  const auto [ka, kb] = closest_shared(a.times, b.times, t);
   if (ka < 0 || kb < 0 || a.points.size() != b.points.size()) return NAN;
-  if (std::abs(a.times[ka] - b.times[kb]) > 1e-9 * std::max(1.0, std::abs(t))) return NAN;
   double diff = 0.0, norm = 0.0;
   for (std::size_t i = 0; i < a.points.size(); ++i) {
     const Vec &ua = a.velocity[ka][i], &ub = b.velocity[kb][i];

@@ -3,6 +3,7 @@
 #include <fftw3.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <fstream>
@@ -19,8 +20,10 @@ struct FftwFree {
   void operator()(void* p) const { fftw_free(p); }
 };
 
-// |u^|^2 of one velocity component, summed into the shells.
-void add_component(const std::vector<double>& field, int n, std::vector<double>& shells) {
+// |u^|^2 of one velocity component, summed into shells of width dk of |k| (kx = 2 pi i / lx,
+// ky = 2 pi j / ly); shells[0] is the mean.
+void add_component(const std::vector<double>& field, int n, double lx, double ly, double dk,
+                   std::vector<double>& shells) {
   std::unique_ptr<double, FftwFree> in(static_cast<double*>(fftw_malloc(sizeof(double) * n * n)));
   const int nc = n / 2 + 1;
   std::unique_ptr<fftw_complex, FftwFree> out(
@@ -29,7 +32,7 @@ void add_component(const std::vector<double>& field, int n, std::vector<double>&
   std::copy(field.begin(), field.end(), in.get());
   fftw_execute(plan);
   fftw_destroy_plan(plan);
-  const double norm = 1.0 / (static_cast<double>(n) * n);
+  const double norm = 1.0 / (static_cast<double>(n) * n), two_pi = 2.0 * std::numbers::pi;
   for (int j = 0; j < n; ++j) {
     const int ky = j <= n / 2 ? j : j - n;
     for (int i = 0; i < nc; ++i) {
@@ -37,14 +40,42 @@ void add_component(const std::vector<double>& field, int n, std::vector<double>&
       // for itself and its mirror image.
       const double weight = (i == 0 || (n % 2 == 0 && i == n / 2)) ? 1.0 : 2.0;
       const std::complex<double> c(out.get()[j * nc + i][0], out.get()[j * nc + i][1]);
-      const int shell = static_cast<int>(std::lround(std::hypot(i, ky)));
-      if (shell < static_cast<int>(shells.size()))
-        shells[shell] += 0.5 * weight * std::norm(c * norm);
+      const double k = std::hypot(two_pi * i / lx, two_pi * ky / ly);
+      const auto shell = static_cast<std::size_t>(std::lround(k / dk));
+      if (shell >= shells.size()) shells.resize(shell + 1, 0.0);
+      shells[shell] += 0.5 * weight * std::norm(c * norm);
     }
   }
 }
 
 }  // namespace
+
+double Spectrum::total() const {
+  double sum = mean_flow_energy;
+  for (double e : energy) sum += e;
+  return sum;
+}
+
+ParsevalCheck check_parseval(double spectrum_energy, double field_energy, double tolerance) {
+  ParsevalCheck c;
+  const double scale = std::abs(field_energy);
+  c.relative_difference = scale > 0.0 ? std::abs(spectrum_energy - field_energy) / scale
+                                      : std::abs(spectrum_energy - field_energy);
+  c.ok = c.relative_difference <= tolerance;  // false for NaN
+  c.message = c.ok ? fmt::format(
+                         "Parseval checked: the spectrum's energy {:.10g} equals the sampled "
+                         "field's {:.10g} (relative difference {:.2g} <= {:.0e})",
+                         spectrum_energy, field_energy, c.relative_difference, tolerance)
+                   : fmt::format(
+                         "Parseval VIOLATED: the spectrum's energy {:.10g} differs from the "
+                         "sampled field's {:.10g} by {:.3g} relative (tolerance {:.0e})",
+                         spectrum_energy, field_energy, c.relative_difference, tolerance);
+  return c;
+}
+
+ParsevalCheck check_parseval(const Spectrum& s, double tolerance) {
+  return check_parseval(s.total(), s.field_energy, tolerance);
+}
 
 Spectrum energy_spectrum(const Scene& scene, const Solver& solver, int n) {
   const Domain& d = scene.domain;
@@ -60,48 +91,59 @@ Spectrum energy_spectrum(const Scene& scene, const Solver& solver, int n) {
   Spectrum s;
   s.windowed = !(d.periodic(0) && d.periodic(1));
   std::vector<double> ux(points.size()), uy(points.size());
-  double w2 = 0.0;
+  double w2 = 0.0, raw = 0.0, windowed = 0.0;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
       const std::size_t p = static_cast<std::size_t>(j) * n + i;
       const double w = s.windowed ? std::sin(std::numbers::pi * (i + 0.5) / n) *
                                         std::sin(std::numbers::pi * (j + 0.5) / n)
                                   : 1.0;
+      const bool fluid = u[p].allFinite();
       w2 += w * w;
-      ux[p] = u[p].allFinite() ? w * u[p][0] : 0.0;
-      uy[p] = u[p].allFinite() ? w * u[p][1] : 0.0;
-      s.mean_energy += 0.5 * (ux[p] * ux[p] + uy[p] * uy[p]);
+      raw += fluid ? 0.5 * (u[p][0] * u[p][0] + u[p][1] * u[p][1]) : 0.0;
+      ux[p] = fluid ? w * u[p][0] : 0.0;
+      uy[p] = fluid ? w * u[p][1] : 0.0;
+      windowed += 0.5 * (ux[p] * ux[p] + uy[p] * uy[p]);
     }
   }
-  const double correction = static_cast<double>(n) * n / w2;
-  s.mean_energy *= correction / (static_cast<double>(n) * n);
-  std::vector<double> shells(static_cast<std::size_t>(n), 0.0);
-  add_component(ux, n, shells);
-  add_component(uy, n, shells);
-  const double length = d.length(0);
+  const double count = static_cast<double>(n) * n;
+  s.window_energy_factor = w2 / count;
+  s.unwindowed_energy = raw / count;
+  s.field_energy = windowed / count;
+  s.shell_width = 2.0 * std::numbers::pi / std::max(d.length(0), d.length(1));
+  std::vector<double> shells(1, 0.0);
+  add_component(ux, n, d.length(0), d.length(1), s.shell_width, shells);
+  add_component(uy, n, d.length(0), d.length(1), s.shell_width, shells);
+  s.mean_flow_energy = shells[0];
   for (std::size_t m = 1; m < shells.size(); ++m) {
-    s.k.push_back(2.0 * std::numbers::pi * m / length);
-    s.energy.push_back(shells[m] * correction);
+    s.k.push_back(s.shell_width * static_cast<double>(m));
+    s.energy.push_back(shells[m]);
   }
   return s;
 }
 
-void write_spectrum(const std::filesystem::path& csv, const Spectrum& s, double time) {
-  if (!is_root()) return;
+ParsevalCheck write_spectrum(const std::filesystem::path& csv, const Spectrum& s, double time) {
+  const ParsevalCheck check = check_parseval(s);
+  if (!is_root()) return check;
   std::ofstream out(csv);
   out << fmt::format(
-      "# kinetic-energy spectrum at t = {:.10g} s{}; sum E = {:.10g}, <|u|^2>/2 = "
-      "{:.10g}\n",
-      time, s.windowed ? " (Hann-windowed: the box is not periodic)" : "",
-      [&] {
-        double sum = 0;
-        for (double e : s.energy) sum += e;
-        return sum;
-      }(),
-      s.mean_energy);
+      "# kinetic-energy spectrum at t = {:.10g} s; shells of |k| of width dk = 2 pi / max(Lx, Ly) "
+      "= "
+      "{:.10g} rad/m, row k = m dk holding (m - 1/2) dk <= |k| < (m + 1/2) dk; the mean flow "
+      "(k = 0) holds {:.10g} m^2/s^2\n",
+      time, s.shell_width, s.mean_flow_energy);
+  if (s.windowed) {
+    out << fmt::format(
+        "# Hann-windowed (the box is not periodic): E is the spectrum of the windowed field w u, "
+        "its energy the windowed field's <|w u|^2>/2 = {:.10g}; window energy factor <w^2> = "
+        "{:.10g}; the unwindowed field's <|u|^2>/2 = {:.10g}\n",
+        s.field_energy, s.window_energy_factor, s.unwindowed_energy);
+  }
+  out << "# " << check.message << "\n";
   out << "k,E\n";
   for (std::size_t m = 0; m < s.k.size(); ++m)
     out << fmt::format("{:.10g},{:.10g}\n", s.k[m], s.energy[m]);
+  return check;
 }
 
 }  // namespace parallax

@@ -1,12 +1,19 @@
 #pragma once
 // Kinetic-energy spectra on a common grid, whatever the solver stores inside: the velocity is
-// sampled through Solver::sample_velocity on an n x n grid of cell centres, Fourier transformed
-// (FFTW, real to complex) with u^ = FFT / n^2, and binned in shells of |k| L / 2 pi: E(k_m) = 1/2
-// sum over m - 1/2 <= |k| L / 2 pi < m + 1/2 of |u^|^2, so that sum_m E(k_m) = <|u|^2> / 2
-// (Parseval). A box that is not periodic in both directions is tapered with a Hann window first,
-// with the variance correction 1 / <w^2>. Points where a solver has no fluid count as zero
-// velocity.
+// sampled through Solver::sample_velocity on an n x n grid of cell centres of the Lx x Ly box,
+// Fourier transformed (FFTW, real to complex) with u^ = FFT / n^2, and binned in shells of the
+// physical wavenumber |k| = sqrt((2 pi i / Lx)^2 + (2 pi j / Ly)^2). The shells have the width of
+// the smallest fundamental wavenumber, dk = 2 pi / max(Lx, Ly), the finest width at which every
+// shell of a box holds a mode: E(k_m) = 1/2 sum over (m - 1/2) dk <= |k| < (m + 1/2) dk of |u^|^2,
+// k_m = m dk. The shell m = 0 is the mean flow. Then E(0) + sum_m E(k_m) = <|u|^2> / 2 (Parseval),
+// which energy_spectrum checks against the sampled field to 1e-10 relative.
+//
+// A box that is not periodic in both directions is tapered with a Hann window w first. E is then
+// the spectrum of the windowed field w u, and Parseval holds for its energy <|w u|^2> / 2; the
+// window's energy factor <w^2> (1/4 in 2D) is reported beside it, not divided out. Points where
+// a solver has no fluid count as zero velocity.
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "core/scene.h"
@@ -15,13 +22,31 @@
 namespace parallax {
 
 struct Spectrum {
-  std::vector<double> k;       // shell wavenumbers 2 pi m / L (rad/m), m = 1, 2, ...
-  std::vector<double> energy;  // E(k_m) per shell (m^2/s^2)
-  double mean_energy = 0.0;    // <|u|^2> / 2 on the grid (windowed), for the Parseval check
+  std::vector<double> k;              // shell wavenumbers m dk (rad/m), m = 1, 2, ...
+  std::vector<double> energy;         // E(k_m) per shell (m^2/s^2)
+  double shell_width = 0.0;           // dk = 2 pi / max(Lx, Ly) (rad/m)
+  double mean_flow_energy = 0.0;      // E(0) = |<w u>|^2 / 2, the shell m = 0
+  double field_energy = 0.0;          // <|w u|^2> / 2 on the grid (w = 1 on a periodic box)
+  double unwindowed_energy = 0.0;     // <|u|^2> / 2 on the grid
+  double window_energy_factor = 1.0;  // <w^2>
   bool windowed = false;
+  // E(0) + sum_m E(k_m): equals field_energy by Parseval.
+  double total() const;
 };
 
+struct ParsevalCheck {
+  bool ok = false;
+  double relative_difference = 0.0;  // |spectrum - field| / field
+  std::string message;               // one line for the spectrum.csv header and the terminal
+};
+
+// Whether a spectrum's total energy equals the sampled field's to `tolerance` relative.
+ParsevalCheck check_parseval(double spectrum_energy, double field_energy, double tolerance = 1e-10);
+ParsevalCheck check_parseval(const Spectrum& s, double tolerance = 1e-10);
+
 Spectrum energy_spectrum(const Scene& scene, const Solver& solver, int n);
-void write_spectrum(const std::filesystem::path& csv, const Spectrum& s, double time);
+// Writes the spectrum with a header that states the shells, the window and the Parseval check;
+// returns the check (the caller warns when it failed).
+ParsevalCheck write_spectrum(const std::filesystem::path& csv, const Spectrum& s, double time);
 
 }  // namespace parallax

@@ -24,6 +24,11 @@ class Gerstner : public ExactFlow {
   double omega() const { return omega_; }
   double period() const;
   double phase_speed() const { return omega_ / k_; }
+  std::string describe() const override {
+    return fmt::format(
+        "Gerstner's trochoidal wave, k = {:.4g} 1/m, A = {:.4g} m, omega = {:.4g} 1/s", k_, amp_,
+        omega_);
+  }
 
   // Label space.
   Vec position(double a, double b, double t) const;

@@ -16,6 +16,10 @@ class Hydrostatic : public ExactFlow {
   }
   bool in_fluid(const Vec& x, double) const override { return x[1] - floor_ <= depth_; }
   double depth() const { return depth_; }
+  std::string describe() const override {
+    return fmt::format("hydrostatic rest, depth {:g} m, p = rho g (H - y), rho g = {:g} Pa/m",
+                       depth_, rho_ * g_);
+  }
 
  private:
   double rho_, g_, floor_, depth_;

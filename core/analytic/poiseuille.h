@@ -14,6 +14,11 @@ class Poiseuille : public ExactFlow {
   double pressure(const Vec&, double) const override { return 0.0; }
   double steady(double y) const;  // the parabola
   double peak_velocity() const { return force_ * height_ * height_ / (8.0 * nu_); }
+  std::string describe() const override {
+    return fmt::format(
+        "plane Poiseuille flow from rest, a = {:g} m/s^2, nu = {:g} m^2/s, H = {:g} m", force_, nu_,
+        height_);
+  }
 
  private:
   double force_, nu_, y0_, height_;

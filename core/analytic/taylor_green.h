@@ -16,6 +16,12 @@ class TaylorGreen : public ExactFlow {
   // Kinetic energy per unit depth of a box of `area`: rho U^2 area F^2 / 4.
   double kinetic_energy(double area, double t) const;
   double wavenumber() const { return k_; }
+  std::string describe() const override {
+    return fmt::format(
+        "Taylor–Green vortex, U = {:g} m/s, k = {:g} 1/m, decaying as "
+        "exp(-2 nu k^2 t), nu = {:g} m^2/s",
+        u0_, k_, nu_);
+  }
 
  private:
   double u0_, k_, nu_, rho_;

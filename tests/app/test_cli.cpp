@@ -1,5 +1,6 @@
 // The parallax command as a user meets it: help, exit codes (0 ok, 1 bad input, 2 run failed or
 // unstable), one-line error messages, interruption by a signal and restart.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "core/summary.h"
@@ -63,6 +65,67 @@ TEST(Cli, InfoPrintsTheGroupsTermsAndBounds) {
   EXPECT_NE(r.output.find("dispersion = 1"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("independent groups"), std::string::npos);
   EXPECT_NE(r.output.find("closed-form solution"), std::string::npos);
+}
+
+// A run refused before its first step (a Courant number above the scheme's, a fixed step above the
+// stable one) exits 1 and leaves no run directory; info prints the same refusal for each level.
+TEST(Cli, RefusedRunCreatesNothingAndInfoPrintsTheRefusal) {
+  const std::string tg = scene("taylor-green-2d");
+  const std::string courant = "the eulerian solver refuses level 0: 'time.cfl' = 5 is above 1";
+  const auto dir = fresh("refused");
+  const Result run =
+      parallax("run " + tg + " --solver eulerian --set time.cfl=5 --out " + dir.string());
+  EXPECT_EQ(run.code, 1) << run.output;
+  EXPECT_NE(run.output.find(courant), std::string::npos) << run.output;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+  const Result step =
+      parallax("run " + tg + " --solver eulerian --set time.dt=0.05 --out " + dir.string());
+  EXPECT_EQ(step.code, 1) << step.output;
+  EXPECT_NE(step.output.find("exceeds the eulerian solver's stable step"), std::string::npos)
+      << step.output;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+
+  const Result info = parallax("info --set time.cfl=5 " + tg);
+  EXPECT_EQ(info.code, 0) << info.output;  // other solvers still run it
+  EXPECT_NE(info.output.find("run refuses it: "), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find(courant), std::string::npos) << info.output;
+  EXPECT_NE(info.output.find("the eulerian solver refuses level 1"), std::string::npos);
+  // The message is run's, word for word.
+  const auto line_end = run.output.find('\n', run.output.find(courant));
+  const auto line_start = run.output.rfind(tg, run.output.find(courant));
+  ASSERT_NE(line_start, std::string::npos) << run.output;
+  EXPECT_NE(info.output.find(run.output.substr(line_start, line_end - line_start)),
+            std::string::npos)
+      << info.output;
+  // Refused by every solver at every level: info exits 1 too.
+  const Result none = parallax("info --set time.dt=0.05 " + tg);
+  EXPECT_EQ(none.code, 1) << none.output;
+  EXPECT_NE(none.output.find("exceeds the sph solver's stable step"), std::string::npos);
+}
+
+// The terms info lists are those the run header prints: both are read from built components.
+TEST(Cli, InfoListsTheTermsTheRunBuilds) {
+  const auto block = [](const std::string& text, const std::string& from, const std::string& to) {
+    const auto start = text.find(from);
+    if (start == std::string::npos) return std::string("(missing '" + from + "')");
+    const auto begin = text.find("  terms built:\n", start);
+    if (begin == std::string::npos) return std::string("(no terms after '" + from + "')");
+    return text.substr(begin, text.find(to, begin) - begin);
+  };
+  for (const char* solver : {"eulerian", "lagrangian", "exact"}) {
+    SCOPED_TRACE(solver);
+    const std::string set = " --set solvers.eulerian.pressure_solver=multigrid";
+    const Result info = parallax("info " + scene("taylor-green-2d") + set);
+    ASSERT_EQ(info.code, 0) << info.output;
+    const auto dir = fresh(std::string("terms-") + solver);
+    const Result run = parallax("run " + scene("taylor-green-2d") + set + " --solver " + solver +
+                                " --no-fields --stop-after-steps 1 --out " + dir.string());
+    const std::string built = block(run.output, "parallax ", "  stability bounds:");
+    EXPECT_EQ(block(info.output, std::string("\n") + solver + ":\n", "  level 0"), built);
+    if (std::string(solver) == "eulerian") {
+      EXPECT_NE(built.find("matrix-free multigrid"), std::string::npos) << built;
+    }
+  }
 }
 
 TEST(Cli, BadInputExitsOneWithTheFileLineAndKey) {
@@ -154,6 +217,139 @@ TEST(Cli, BenchRunsDistributedSolversOnTheRanksAskedFor) {
             (dir / "under_mpirun").string());
   EXPECT_NE(nested.code, 0) << nested.output;
   EXPECT_NE(nested.output.find("without it"), std::string::npos) << nested.output;
+}
+
+// The lines of bench's table: from its first "scene " line to the "bench.csv:" line.
+std::vector<std::string> table_lines(const std::string& output) {
+  std::vector<std::string> lines;
+  std::istringstream in(output);
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("scene ", 0) == 0) inside = true;
+    if (line.rfind("bench.csv:", 0) == 0) break;
+    if (inside) lines.push_back(line);
+  }
+  return lines;
+}
+
+// The label solver stops unstable on Taylor-Green by design (its grid tangles at t = 0.36 s) and
+// the scene says so (solvers.lagrangian.expect): a measured result, shown as such, bench exits 0;
+// its table stays within 120 columns and ends with the solver with the best error for its cost.
+TEST(Cli, BenchShowsAnExpectedUnstableStopAsAResult) {
+  const auto dir = fresh("bench_expected");
+  const Result r = parallax("bench " + scene("taylor-green-2d") +
+                            " --solvers lagrangian,eulerian,exact --levels 0 --repeat 1 "
+                            "--no-figures --out " +
+                            dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("unstable (expected)"), std::string::npos) << r.output;
+  const auto lines = table_lines(r.output);
+  ASSERT_FALSE(lines.empty()) << r.output;
+  for (const auto& line : lines) EXPECT_LE(line.size(), 120u) << line;
+  EXPECT_NE(r.output.find("best for cost: eulerian"), std::string::npos) << r.output;
+  const Summary labels = read_summary(dir / "taylor-green-2d/lagrangian-L0/r0/summary.json");
+  EXPECT_EQ(labels.status, "unstable");
+  EXPECT_LT(labels.time, 0.5);
+  EXPECT_TRUE(labels.metrics.count("velocity_error_l2")) << "an expected stop keeps its metrics";
+  std::ifstream csv(dir / "bench.csv");
+  std::string header, line, all;
+  std::getline(csv, header);
+  for (const char* column : {",time_s,", ",expect,", ",measured,", ",status,"})
+    EXPECT_NE(header.find(column), std::string::npos) << header;
+  while (std::getline(csv, line)) all += line + "\n";
+  EXPECT_NE(all.find("lagrangian,0,"), std::string::npos) << all;
+  EXPECT_NE(all.find(",unstable,unstable,1,"), std::string::npos) << all;
+}
+
+// The same stop where the scene does not expect it is a failed run: bench exits 2; a wrong value
+// of the key is bad input naming it.
+TEST(Cli, BenchFailsOnAnUnexpectedUnstableStop) {
+  const auto dir = fresh("bench_unexpected");
+  const Result r = parallax("bench " + scene("taylor-green-2d") +
+                            " --solvers lagrangian --levels 0 --repeat 1 --no-figures "
+                            "--set solvers.lagrangian.expect=ok --out " +
+                            dir.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.output.find("unstable (expected)"), std::string::npos) << r.output;
+  for (const auto& line : table_lines(r.output)) EXPECT_LE(line.size(), 120u) << line;
+  const Result bad = parallax("bench " + scene("taylor-green-2d") +
+                              " --solvers lagrangian --levels 0 --repeat 1 --no-figures "
+                              "--set solvers.lagrangian.expect=sometimes --out " +
+                              dir.string());
+  EXPECT_EQ(bad.code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("solvers.lagrangian.expect"), std::string::npos) << bad.output;
+}
+
+// Gerstner's wave in three solvers gives more error columns than 120 characters hold: the table
+// goes on in a second block and abbreviates long names with a legend, every line within 120.
+TEST(Cli, BenchTableFitsIn120Columns) {
+  const auto dir = fresh("bench_width");
+  const Result r =
+      parallax("bench " + scene("gerstner-deep-compare") +
+               " --levels 0 --repeat 1 --no-figures --set time.periods=0.5 --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto lines = table_lines(r.output);
+  ASSERT_GT(lines.size(), 5u) << r.output;
+  for (const auto& line : lines) EXPECT_LE(line.size(), 120u) << line;
+  EXPECT_NE(r.output.find("u L2 = velocity_error_l2"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("_native"), std::string::npos) << "solvers' own estimators stay out";
+  EXPECT_NE(r.output.find("best for cost: "), std::string::npos) << r.output;
+}
+
+// A report judges or fails: one asked to read saved runs that are not there exits 2 and names them,
+// and so does one whose --from directory does not exist.
+TEST(Cli, ReportFromMissingRunsFails) {
+  const Result none =
+      parallax("report --from /nonexistent/parallax --scenes taylor-green-2d --out " +
+               fresh("report_none").string());
+  EXPECT_EQ(none.code, 2) << none.output;
+  EXPECT_NE(none.output.find("/nonexistent/parallax"), std::string::npos) << none.output;
+  const auto empty = fresh("report_empty_from");
+  std::filesystem::create_directories(empty);
+  const Result r = parallax("report --from " + empty.string() + " --scenes taylor-green-2d --out " +
+                            fresh("report_empty").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("MISSING run"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("eulerian-L0"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("0 checks passed, 0 failed"), std::string::npos) << r.output;
+}
+
+// Saved runs whose summary lacks a checked metric: the check fails, the report exits 2, and the
+// page shows the kinds apart and the solver x solver matrix of the cross checks.
+TEST(Cli, ReportFailsAMissingMetricAndShowsKindsAndCrossMatrix) {
+  const auto from = fresh("report_saved");
+  const auto out = fresh("report_saved_out");
+  const std::string file = scene("poiseuille-2d");
+  for (const char* solver : {"exact", "eulerian", "sph"}) {
+    const int levels = std::string(solver) == "eulerian" ? 3 : 1;
+    for (int level = 0; level < levels; ++level) {
+      const auto dir = from / "runs" / "poiseuille-2d" / fmt::format("{}-L{}", solver, level);
+      const Result run = parallax(fmt::format(
+          "run {} --solver {} --level {} -q --no-fields --sample-grid 16 --set time.end=0.05 "
+          "--out {}",
+          file, solver, level, dir.string()));
+      ASSERT_EQ(run.code, 0) << run.output;
+    }
+  }
+  const Result ok = parallax("report --quick --from " + from.string() +
+                             " --scenes poiseuille-2d --out " + out.string());
+  EXPECT_NE(ok.output.find("cross checks:"), std::string::npos) << ok.output;
+  std::ifstream page(out / "index.html");
+  std::stringstream html;
+  html << page.rdbuf();
+  EXPECT_NE(html.str().find("Cross checks: solver against solver"), std::string::npos);
+  EXPECT_NE(html.str().find("Residual checks"), std::string::npos);
+  EXPECT_NE(html.str().find("<th>against eulerian</th>"), std::string::npos);
+  // Drop the metric a check reads from one saved summary: that check now fails.
+  const auto summary = from / "runs" / "poiseuille-2d" / "sph-L0" / "summary.json";
+  Summary s = read_summary(summary);
+  ASSERT_EQ(s.metrics.erase("velocity_error_l2"), 1u);
+  write_summary(summary, s);
+  const Result missing = parallax("report --quick --from " + from.string() +
+                                  " --scenes poiseuille-2d --out " + out.string());
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("sph level 0 reports no velocity_error_l2"), std::string::npos)
+      << missing.output;
 }
 
 }  // namespace

@@ -289,9 +289,13 @@ std::vector<Malformed> malformed_cases() {
        {},
        "unknown metric 'drag_coeficient' (did you mean 'drag_coefficient'?)"},
       {"check without bound",
-       c + "checks: [{metric: drag_coefficient}]\n",
+       c + "checks: [{metric: drag_coefficient, solver: eulerian}]\n",
        {},
        "a check needs 'below', 'above' or 'order'"},
+      {"check without solver",
+       c + "checks: [{metric: drag_coefficient, below: 1}]\n",
+       {},
+       "a check names the solver it judges ('solver' or 'solvers')"},
       {"check names a missing level",
        c + "checks: [{metric: drag_coefficient, solver: eulerian, "
            "level: 5, below: 1}]\n",
@@ -342,6 +346,52 @@ TEST(Scene, MalformedScenesFailWithOneClearLine) {
       EXPECT_EQ(what.find('\n'), std::string::npos) << "not one line: " << what;
     }
   }
+}
+
+// A key given twice is an error naming both places, at the top level, nested in a map, inside a
+// list's item, and in an override's value: yaml-cpp keeps both and a read would take the first.
+TEST(Scene, DuplicateKeysNameBothLines) {
+  struct Case {
+    std::string label, text;
+    std::vector<std::string> overrides;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {"top level",
+       cavity + "time: {end: 2.0}\n",
+       {},
+       "cylinder.yaml:16:1: duplicate key 'time' (first given at cylinder.yaml:12:1)"},
+      {"nested",
+       replace(cavity, "  viscosity: 0.01\n", "  viscosity: 0.01\n  viscosity: 0.02\n"),
+       {},
+       "cylinder.yaml:5:3: duplicate key 'fluid.viscosity' (first given at cylinder.yaml:4:3)"},
+      {"in a flow map",
+       replace(cavity, "time: {end: 1.0}", "time: {end: 1.0, end: 3.0}"),
+       {},
+       "cylinder.yaml:12:18: duplicate key 'time.end' (first given at cylinder.yaml:12:8)"},
+      {"in a list item",
+       replace(cavity, "{cells: [16, 16]}", "{cells: [16, 16], cells: [8, 8]}"),
+       {},
+       "duplicate key 'solvers.eulerian.levels.0.cells' (first given at cylinder.yaml:15:"},
+      {"in an override",
+       cavity,
+       {"fluid={density: 1.0, density: 2.0}"},
+       "--set fluid={density: 1.0, density: 2.0}:1:16: duplicate key 'fluid.density' (first "
+       "given at --set fluid={density: 1.0, density: 2.0}:1:2)"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.label);
+    try {
+      parse(c.text, c.overrides);
+      ADD_FAILURE() << "accepted a duplicate key";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(c.expected), std::string::npos) << "message: " << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << "not one line: " << what;
+    }
+  }
+  // The same key in two different maps is no duplicate.
+  EXPECT_NO_THROW(parse(cavity + "reference: {velocity: 1.0}\n"));
 }
 
 TEST(Scene, MissingFileNamesIt) {

@@ -96,10 +96,23 @@ bool has_term(const std::vector<Term>& terms, const std::string& name) {
   return false;
 }
 
+const Term* find_term(const std::vector<Term>& terms, const std::string& name) {
+  for (const auto& t : terms) {
+    if (t.name == name) return &t;
+  }
+  return nullptr;
+}
+
+// terms() asks the components the solver built (solver.cpp, built_terms): a term the scene does
+// not have has no component, hence no line.
 TEST(EulerianRun, BuildsOnlyTheScenesTerms) {
   auto solver = make_solver("eulerian");
   const Scene tg = load_scene_file(case_file("taylor-green-2d"));
   EXPECT_TRUE(has_term(solver->terms(tg), "viscous diffusion"));
+  // The detail is the built operator's own account of itself (eulerian/viscous.cpp).
+  EXPECT_NE(find_term(solver->terms(tg), "viscous diffusion")->detail.find("CG + Jacobi"),
+            std::string::npos);
+  EXPECT_FALSE(has_term(solver->terms(tg), "immersed bodies"));
   EXPECT_FALSE(has_term(solver->terms(tg), "gravity"));
   EXPECT_FALSE(has_term(solver->terms(tg), "body force"));
   const Scene wave = load_scene_file(case_file("gerstner-window"));
@@ -114,6 +127,61 @@ TEST(EulerianRun, BuildsOnlyTheScenesTerms) {
   const Support fft = solver->supports(
       load_scene_file(case_file("cavity-re100"), {"solvers.eulerian.pressure_solver=fft"}));
   EXPECT_FALSE(fft.ok);
+}
+
+// What info prints is what runs: the pressure solver named is the one built for the option, the
+// PETSc options or the cut cells, and the terms of an unstarted solver (info) equal those of one
+// started on the scene's first level (the run header).
+TEST(EulerianRun, TermsDescribeTheBuiltPressureSolver) {
+  const auto projection = [](const Scene& scene) {
+    const auto terms = make_solver("eulerian")->terms(scene);
+    const Term* t = find_term(terms, "pressure projection");
+    return t ? t->detail : std::string("(no projection)");
+  };
+  const std::string tg = case_file("taylor-green-2d");
+  const std::string multigrid =
+      projection(load_scene_file(tg, {"solvers.eulerian.pressure_solver=multigrid"}));
+  EXPECT_NE(multigrid.find("CG + matrix-free multigrid V(1,1)"), std::string::npos) << multigrid;
+  EXPECT_EQ(multigrid.find("BoomerAMG"), std::string::npos) << multigrid;
+  EXPECT_EQ(projection(load_scene_file(tg)), multigrid);  // auto is multigrid without cut cells
+  const std::string amg =
+      projection(load_scene_file(tg, {"solvers.eulerian.pressure_solver=boomeramg"}));
+  EXPECT_NE(amg.find("CG + hypre BoomerAMG"), std::string::npos) << amg;
+  const std::string pcmg =
+      projection(load_scene_file(tg, {"solvers.eulerian.pressure_solver=pcmg"}));
+  EXPECT_NE(pcmg.find("CG + PETSc PCMG"), std::string::npos) << pcmg;
+  EXPECT_NE(projection(load_scene_file(tg, {"solvers.eulerian.pressure_solver=fft"})).find("FFTW"),
+            std::string::npos);
+  // PETSc options that replace the preconditioner show in what is printed.
+  const std::string replaced =
+      projection(load_scene_file(tg, {"solvers.eulerian.petsc=-pc_type jacobi"}));
+  EXPECT_NE(replaced.find("cg + jacobi (from PETSc options)"), std::string::npos) << replaced;
+
+  // Cut cells: BoomerAMG on their operator, said so; an explicit multigrid is refused, not
+  // silently replaced.
+  const std::string dfg = case_file("cylinder-dfg-2d1");
+  const std::string cut = projection(load_scene_file(dfg));
+  EXPECT_NE(cut.find("CG + hypre BoomerAMG on the cut-cell operator"), std::string::npos) << cut;
+  const Support refused =
+      make_solver("eulerian")
+          ->supports(load_scene_file(dfg, {"solvers.eulerian.pressure_solver=multigrid"}));
+  EXPECT_FALSE(refused.ok);
+  EXPECT_NE(refused.reason.find("boomeramg"), std::string::npos) << refused.reason;
+
+  for (const auto& [file, overrides] :
+       std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {tg, {"solvers.eulerian.pressure_solver=multigrid"}}, {dfg, {}}}) {
+    const Scene scene = load_scene_file(file, overrides);
+    const auto printed = make_solver("eulerian")->terms(scene);
+    auto started = make_solver("eulerian");
+    started->start(scene, scene.level("eulerian", 0));
+    const auto built = started->terms(scene);
+    ASSERT_EQ(printed.size(), built.size()) << file;
+    for (std::size_t i = 0; i < built.size(); ++i) {
+      EXPECT_EQ(printed[i].name, built[i].name);
+      EXPECT_EQ(printed[i].detail, built[i].detail);
+    }
+  }
 }
 
 // The scene's PETSc options reach the pressure solve: BoomerAMG takes other iteration counts and
@@ -156,7 +224,7 @@ solvers:
     o.level = level;
     const RunResult r = run(scene, *solver, o);
     ASSERT_EQ(r.summary.status, "ok") << r.summary.message;
-    errors.push_back(r.summary.metrics.at("velocity_error_l2"));
+    errors.push_back(r.summary.metrics.at("velocity_error_l2_native"));
     EXPECT_LT(r.summary.metrics.at("divergence_max"), 1e-10);
   }
   EXPECT_GT(std::log2(errors[0] / errors[1]), 1.9) << errors[0] << " " << errors[1];

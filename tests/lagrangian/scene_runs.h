@@ -62,6 +62,11 @@ inline void expect_restart_matches(const Scene& scene, const std::string& name, 
       continue;
     }
     ASSERT_TRUE(second.summary.metrics.count(metric)) << metric;
+    // A metric the run cannot compute (NaN) must be NaN after the restart too.
+    if (std::isnan(a)) {
+      EXPECT_TRUE(std::isnan(second.summary.metrics.at(metric))) << metric;
+      continue;
+    }
     EXPECT_NEAR(a, second.summary.metrics.at(metric), tolerance * std::max(1.0, std::abs(a)))
         << metric;
   }

@@ -49,6 +49,10 @@ TEST(LagrangianMpi, TwoRanksGiveTheMetricsOfOne) {
     if (name.ends_with("_per_second")) continue;
     ASSERT_TRUE(two.metrics.count(name)) << name;
     const double b = two.metrics.at(name);
+    if (std::isnan(a)) {  // not computable (say, a gauge crossing once) on both
+      EXPECT_TRUE(std::isnan(b)) << name;
+      continue;
+    }
     if (name == "jacobian_error_max") {  // the SHAKE residual: round-off, bounded on both
       EXPECT_LE(std::max(a, b), 1e-11);
       continue;

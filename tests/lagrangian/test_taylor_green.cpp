@@ -59,10 +59,12 @@ TEST(TaylorGreen, FollowsTheVortexUntilTheDistortionBound) {
   std::printf(
       "  distortion time %.4f s (16^2), %.4f s (32^2), exact %.4f s; velocity error %.3g, %.3g\n",
       coarse.metrics.at("distortion_time"), fine.metrics.at("distortion_time"), t_exact,
-      coarse.metrics.at("velocity_error_l2"), fine.metrics.at("velocity_error_l2"));
+      coarse.metrics.at("velocity_error_l2_native"), fine.metrics.at("velocity_error_l2_native"));
   // The label velocity against the exact vortex at the positions, just before the bound.
-  EXPECT_LT(fine.metrics.at("velocity_error_l2"), 0.01);
-  EXPECT_GT(coarse.metrics.at("velocity_error_l2") / fine.metrics.at("velocity_error_l2"), 3.0);
+  EXPECT_LT(fine.metrics.at("velocity_error_l2_native"), 0.01);
+  EXPECT_GT(
+      coarse.metrics.at("velocity_error_l2_native") / fine.metrics.at("velocity_error_l2_native"),
+      3.0);
   EXPECT_LT(fine.metrics.at("jacobian_error_max"), 1e-11);
 }
 

@@ -1,8 +1,11 @@
-// Energy spectra on a common grid: Parseval's identity and the shell of a single Fourier mode.
+// Energy spectra on a common grid: Parseval's identity and the shell of a single Fourier mode, on
+// square and non-square boxes.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <random>
 
 #include "validation/registry.h"
 #include "validation/spectrum.h"
@@ -31,7 +34,8 @@ TEST(Spectrum, SingleModeLandsInItsShellAndKeepsParseval) {
     for (double e : sp.energy) total += e;
     // <|u|^2>/2 of the vortex is U^2 / 4.
     EXPECT_NEAR(total, 1.0, 1e-12);
-    EXPECT_NEAR(sp.mean_energy, 1.0, 1e-12);
+    EXPECT_NEAR(sp.field_energy, 1.0, 1e-12);
+    EXPECT_TRUE(check_parseval(sp).ok) << check_parseval(sp).message;
     EXPECT_FALSE(sp.windowed);
     // |k| = sqrt(2) k0 with k0 = 2 pi / wavelength: the shell round(sqrt(2) / wavelength).
     const std::size_t shell =
@@ -39,6 +43,110 @@ TEST(Spectrum, SingleModeLandsInItsShellAndKeepsParseval) {
     EXPECT_NEAR(sp.energy[shell], 1.0, 1e-12) << "wavelength " << wavelength;
     EXPECT_NEAR(sp.k[shell], 2 * std::numbers::pi * (shell + 1), 1e-12);
   }
+}
+
+// A solver that only samples a given velocity field: the spectrum's input, nothing else.
+class FieldSolver : public Solver {
+ public:
+  explicit FieldSolver(std::function<Vec(const Vec&)> u) : u_(std::move(u)) {}
+  std::string_view name() const override { return "field"; }
+  Support supports(const Scene&) const override { return Support::yes(); }
+  std::vector<Term> terms(const Scene&) const override { return {}; }
+  std::vector<StabilityBound> bounds(const Scene&, const Resolution&) const override { return {}; }
+  void start(const Scene&, const Resolution&) override {}
+  double time() const override { return 0.0; }
+  double stable_dt() const override { return 1.0; }
+  void advance(double) override {}
+  Diagnostics diagnostics() const override { return {}; }
+  void sample_velocity(std::span<const Vec> points, std::span<Vec> out) const override {
+    for (std::size_t i = 0; i < points.size(); ++i) out[i] = u_(points[i]);
+  }
+  ResolutionInfo resolution() const override { return {}; }
+  Metrics metrics() const override { return {}; }
+  void write(Output&) const override {}
+  void save(Checkpoint&) const override {}
+  void load(const Checkpoint&) override {}
+
+ private:
+  std::function<Vec(const Vec&)> u_;
+};
+
+Scene periodic_box(double lx, double ly) {
+  Scene s;
+  s.domain.hi = Vec(lx, ly, 0.0);
+  for (auto& side : s.domain.sides) side.kind = BoundaryKind::periodic;
+  return s;
+}
+
+double shell_energy(const Spectrum& sp, double k) {
+  for (std::size_t m = 0; m < sp.k.size(); ++m) {
+    if (std::abs(sp.k[m] - k) < 0.5 * sp.shell_width) return sp.energy[m];
+  }
+  return NAN;
+}
+
+// Lx = 2, Ly = 1: shells of width 2 pi / 2 = pi. A mode of kx = 2 (2 pi / 2) = 2 pi, ky = 0 and
+// one of kx = 0, ky = 2 pi have the same |k| = 2 pi, shell 2; binned by index (i, j) = (2, 0)
+// and (0, 1) they would fall in shells 2 and 1.
+TEST(Spectrum, NonSquareBoxBinsByPhysicalWavenumber) {
+  const Scene s = periodic_box(2.0, 1.0);
+  const double two_pi = 2.0 * std::numbers::pi;
+  for (const bool along_y : {false, true}) {
+    FieldSolver field([&](const Vec& x) {
+      // u = (0, sin 2 pi x) or (sin 2 pi y, 0): energy <|u|^2>/2 = 1/4.
+      return along_y ? Vec(std::sin(two_pi * x[1]), 0.0, 0.0)
+                     : Vec(0.0, std::sin(two_pi * x[0]), 0.0);
+    });
+    const Spectrum sp = energy_spectrum(s, field, 32);
+    EXPECT_NEAR(sp.shell_width, std::numbers::pi, 1e-14);
+    EXPECT_NEAR(shell_energy(sp, two_pi), 0.25, 1e-12) << (along_y ? "ky" : "kx");
+    EXPECT_NEAR(sp.total(), 0.25, 1e-12);
+    EXPECT_NEAR(shell_energy(sp, std::numbers::pi), 0.0, 1e-12);
+  }
+  // A mode of kx = ky = 2 pi: |k| = 2 pi sqrt 2 = 8.89, in shell round(2 sqrt 2) = 3.
+  FieldSolver diagonal([&](const Vec& x) {
+    return Vec(std::sin(two_pi * x[0]) * std::sin(two_pi * x[1]), 0.0, 0.0);
+  });
+  const Spectrum sp = energy_spectrum(s, diagonal, 32);
+  EXPECT_NEAR(shell_energy(sp, 3 * std::numbers::pi), 0.125, 1e-12);
+}
+
+// A random field on a periodic non-square box: the spectrum's energy, mean flow included, is the
+// field's to round-off; a total that is not is reported as a violation.
+TEST(Spectrum, ParsevalHoldsOnARandomPeriodicFieldAndAViolationIsReported) {
+  const Scene s = periodic_box(3.0, 1.0);
+  const int n = 24;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  std::vector<Vec> table(static_cast<std::size_t>(n) * n);
+  for (Vec& v : table) v = Vec(value(random), value(random), 0.0);
+  FieldSolver field([&](const Vec& x) {
+    const int i = static_cast<int>(x[0] / 3.0 * n), j = static_cast<int>(x[1] * n);
+    return table[static_cast<std::size_t>(j) * n + i];
+  });
+  const Spectrum sp = energy_spectrum(s, field, n);
+  EXPECT_GT(sp.mean_flow_energy, 0.0);
+  const ParsevalCheck ok = check_parseval(sp);
+  EXPECT_TRUE(ok.ok) << ok.message;
+  EXPECT_LT(ok.relative_difference, 1e-12);
+  const ParsevalCheck bad = check_parseval(sp.total() * (1.0 + 1e-8), sp.field_energy);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.message.find("VIOLATED"), std::string::npos) << bad.message;
+  EXPECT_FALSE(check_parseval(NAN, sp.field_energy).ok);
+}
+
+// A box that is not periodic: the Hann window's energy factor <w^2> = 1/4, and Parseval holds for
+// the windowed field (a uniform flow: its windowed energy is 1/4 of its own).
+TEST(Spectrum, WindowedBoxReportsTheWindowsEnergyFactor) {
+  Scene s = periodic_box(2.0, 1.0);
+  s.domain.sides[2].kind = s.domain.sides[3].kind = BoundaryKind::wall;
+  FieldSolver uniform([](const Vec&) { return Vec(1.0, 0.0, 0.0); });
+  const Spectrum sp = energy_spectrum(s, uniform, 32);
+  EXPECT_TRUE(sp.windowed);
+  EXPECT_NEAR(sp.window_energy_factor, 0.25, 1e-12);
+  EXPECT_NEAR(sp.unwindowed_energy, 0.5, 1e-12);
+  EXPECT_NEAR(sp.field_energy, 0.125, 1e-12);
+  EXPECT_TRUE(check_parseval(sp).ok) << check_parseval(sp).message;
 }
 
 }  // namespace

@@ -27,5 +27,6 @@ checks:
     about: largest deviation of the centre-line velocities from Ghia, Ghia & Shin (1982) at their table points, in lid speeds (Re 100, 128^2)
   - metric: divergence_max
     solver: eulerian
+    kind: residual
     below: 1.0e-10
-    about: the divergence after every projection, max h |div u| / |u|max
+    about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge

@@ -27,21 +27,20 @@ solvers:
 checks:
   - metric: drag_coefficient
     solver: eulerian
-    above: 5.55163765767
-    below: 5.60743281001
-    about: drag coefficient (momentum balance over a box one radius off the body) within 0.5% of 5.57953523384
+    above: 5.57
+    below: 5.59
+    about: drag coefficient (momentum balance over a box one radius off the body) inside the 1996 band [5.57, 5.59] of Schäfer & Turek on every level (measured 5.58341, 5.58131 at D/16, D/32 and +0.012 % of 5.57953523384 at D/64)
   - metric: lift_coefficient
     solver: eulerian
-    levels: [1, 2]
     above: 0.0104
     below: 0.0110
-    about: lift coefficient inside the band [0.0104, 0.0110] of Schäfer & Turek
+    about: lift coefficient inside the band [0.0104, 0.0110] of Schäfer & Turek on every level (measured 0.010499, 0.010443 at D/16, D/32; -0.37 % of 0.010618948146 at D/64)
   - metric: pressure_difference
     solver: eulerian
     levels: [2]
-    above: 0.11693256613
-    below: 0.11810776781
-    about: pressure difference p(0.15, 0.2) - p(0.25, 0.2) on the finest level within 0.5% of 0.11752016697
+    above: 0.1172
+    below: 0.1176
+    about: pressure difference p(0.15, 0.2) - p(0.25, 0.2) on the finest level inside the 1996 band [0.1172, 0.1176] (-0.10 % of 0.11752016697 at D/64); the coarser levels are outside it (0.115172 and 0.116962, -2.0 % and -0.47 %, converging at second order)
   - metric: recirculation_length
     solver: eulerian
     above: 0.0842
@@ -49,19 +48,23 @@ checks:
     about: recirculation length behind the cylinder inside the band [0.0842, 0.0852]
   - metric: force_balance_difference
     solver: eulerian
+    kind: health
     levels: [2]
     below: 0.01
     about: surface-integral and momentum-balance drag agree within 1% on the finest level
   - metric: force_balance_difference
     solver: eulerian
+    kind: health
     levels: [0, 1, 2]
     order: 0.8
     about: the surface integral converges to the momentum balance as the grid is refined
   - metric: drag_coefficient_change
     solver: eulerian
+    kind: health
     below: 1.0e-6
-    about: the run reaches the steady state (drag change over the last tenth of the run)
+    about: the run reaches the steady state - the drag's relative change over the last tenth of the run below 1e-6, far under the 1996 drag band's half-width (0.18 %), so the measured drag is the steady one (measured 1.2e-7 at D/32)
   - metric: divergence_max
     solver: eulerian
+    kind: residual
     below: 1.0e-10
-    about: the divergence after every projection, max h |div u| / |u|max
+    about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge

@@ -36,6 +36,18 @@ checks:
     open: "issue 7: the 1996 band lies above the high-precision value 0.98658 (FEATFLOW level 6; level 5: 0.98620); measured 0.957, 0.972, 0.980 at D/16, D/32, D/64, converging to it (cut cells 0.977, 0.981, 0.983 at D/32, D/48, D/64)"
   - metric: lift_coefficient_max
     solver: eulerian
+    levels: [1]
+    above: 0.96685
+    below: 1.00631
+    about: maximum lift coefficient at D/32 (the level CI runs) within 2 % of FEATFLOW's 0.98658; the error converges at first order to it (-3.00, -1.49, -0.72 % at D/16, D/32, D/64), so D/32 meets 2 % (measured -1.49 %) and the 1 % of the finest level below is the full report's
+  - metric: lift_coefficient_min
+    solver: eulerian
+    levels: [1]
+    above: -1.04172
+    below: -1.00086
+    about: minimum lift coefficient at D/32 within 2 % of FEATFLOW's -1.02129 (measured -1.00788, -1.31 %; -2.51, -1.31, -0.68 % at D/16, D/32, D/64)
+  - metric: lift_coefficient_max
+    solver: eulerian
     levels: [2]
     above: 0.97671
     below: 0.99645
@@ -53,5 +65,6 @@ checks:
     about: Strouhal number f D / U of the lift inside the band [0.295, 0.305]
   - metric: divergence_max
     solver: eulerian
+    kind: residual
     below: 1.0e-10
-    about: the divergence after every projection, max h |div u| / |u|max
+    about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge

@@ -41,5 +41,6 @@ checks:
     about: pressure difference p(0.15, 0.2) - p(0.25, 0.2) at t = 8 within 2% of -0.1116 (John 2004)
   - metric: divergence_max
     solver: eulerian
+    kind: residual
     below: 1.0e-10
-    about: the divergence after every projection, max h |div u| / |u|max
+    about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge

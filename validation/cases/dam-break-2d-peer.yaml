@@ -30,10 +30,12 @@ solvers:
 checks:
   - metric: particles_leaked
     solver: sph
+    kind: health
     below: 0.5
     about: issue 6 - no particle removed or lost over the 2 s (DualSPHysics removes 561 at dp = 0.01); the run-up jet rises above the 3 m walls, to 8 m, and is kept in flight, and what splashes out over the top of a wall is counted in particles_splashed_out and reported
   - metric: particle_steps_per_second
     solver: sph
+    kind: benchmark
     level: 0
     above: 3.9e6
     about: issue 6 - at least twice DualSPHysics' 1.95 M particle-steps/s on 2 threads at dp = 0.01 (a benchmark; machine-dependent)

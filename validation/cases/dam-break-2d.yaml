@@ -30,5 +30,6 @@ checks:
     open: "issue 6 - not met; measured 0.16 at spacing 0.02 (level 0); OpenFOAM interFoam (VOF) on the same release 0.19 (sph/README.md)"
   - metric: particles_lost
     solver: sph
+    kind: health
     below: 0.5
     about: no particle leaves the tank before T = 2.5

@@ -18,6 +18,9 @@ monitor:
 reference:
   source: analytic (Gerstner 1802); X = a - A e^{kb} sin(ka - wt), Y = b + A e^{kb} cos(ka - wt), w^2 = g k
 solvers:
+  exact:
+    levels: [{cells: [32, 32]}]  # the closed form on a 32 x 32 label grid: the reference line
+    quick_levels: 0
   lagrangian:
     # The vorticity scheme (as gerstner-deep), dt = T/800; --set solvers.lagrangian.scheme=q2 with
     # cells [8, 8], [16, 16], [32, 32] gives the Q2 scheme's figures (lagrangian/README.md).

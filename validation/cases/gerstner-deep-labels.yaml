@@ -31,7 +31,7 @@ checks:
     solver: lagrangian
     order: 1.8
     about: issue 5 - the position error after ten periods converges at least at second order in label spacing (spectrally; measured 8.2e-4, 1.23e-4, 1.66e-5 on 9 x 8, 10 x 9, 11 x 10 labels)
-  - metric: velocity_error_l2
+  - metric: velocity_error_l2_native
     solver: lagrangian
     order: 1.8
     about: the mass-weighted L2 velocity error likewise (measured 1.24e-4, 2.2e-5, 1.06e-5)

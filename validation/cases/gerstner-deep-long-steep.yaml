@@ -31,11 +31,12 @@ checks:
     solver: lagrangian
     below: 1.0e-6
     about: issue 5 - the energy balance over 100 periods at kA = 0.6, relative to E_kin(0) (measured 8.3e-7; 1.4e-6 at dt = 1.25e-4, as the unstable mode grows from a four times larger seed)
-  - metric: phase_speed_error
+  - metric: phase_speed_error_native
     solver: lagrangian
     below: 1.0e-4
     about: the phase speed over 100 periods (measured 1.3e-7)
   - metric: cauchy_invariant_drift_max
     solver: lagrangian
+    kind: residual
     below: 1.0e-10
     about: the Cauchy invariant at its initial value over 1.28 million steps (measured 9.4e-12)

@@ -27,15 +27,17 @@ checks:
     solver: lagrangian
     below: 1.0e-6
     about: issue 5 - the step energy within 1e-6 of the first step's, relative to E_kin(0), over 100 periods (measured 1.1e-7 at kA = 0.3 and 8.8e-9 at kA = 0.1; the bottom line's work, 3.0e-5 and 2.8e-5, is in the balance, as the bottom moves on the exact orbits while the computed wave lags them by its phase error)
-  - metric: phase_speed_error
+  - metric: phase_speed_error_native
     solver: lagrangian
     below: 1.0e-4
     about: the phase speed over 100 periods (measured 9.9e-6)
   - metric: jacobian_error_max
     solver: lagrangian
+    kind: residual
     below: 1.0e-11
     about: J at the Newton tolerance over 40 000 steps
   - metric: cauchy_invariant_drift_max
     solver: lagrangian
+    kind: residual
     below: 1.0e-10
     about: the Cauchy invariant at its initial value over 40 000 steps

@@ -30,13 +30,14 @@ checks:
     solver: lagrangian
     order: 1.8
     about: issue 5 - max over labels of |X - X_exact| / A after one period at second order in label spacing (measured 0.103, 0.028, 0.0073)
-  - metric: phase_speed_error
+  - metric: phase_speed_error_native
     solver: lagrangian
     levels: [1, 2]
     below: 1.0e-4
     about: issue 5 - the phase of the surface line's first Fourier mode in a, least-squares fit over the period, against c = omega / k (measured 6.4e-5 at 16^2, 2.4e-5 at 32^2)
   - metric: jacobian_error_max
     solver: lagrangian
+    kind: residual
     below: 1.0e-11
     about: issue 5 - J = J0 at solver tolerance every step
   - metric: energy_drift

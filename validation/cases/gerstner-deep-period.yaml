@@ -30,7 +30,7 @@ checks:
     solver: lagrangian
     order: 1.8
     about: issue 5 - max over labels of |X - X_exact| / A after one period converges at second order in label spacing (measured 0.080, 0.022, 0.0055 on 8^2, 16^2, 32^2)
-  - metric: velocity_error_l2
+  - metric: velocity_error_l2_native
     solver: lagrangian
     order: 1.8
     about: the mass-weighted L2 velocity error of the labels at second order (measured 0.050, 0.012, 0.0029)
@@ -40,6 +40,7 @@ checks:
     about: the pressure (multiplier plus rho g . X) against Gerstner's p(b) at second order (measured 8.4e-4, 2.0e-4, 5.0e-5)
   - metric: jacobian_error_max
     solver: lagrangian
+    kind: residual
     below: 1.0e-11
     about: issue 5 - J = J0 at solver tolerance every step (SHAKE tolerance 1e-12 on the weighted mean of J - J0 per vertex)
   - metric: energy_drift

@@ -48,20 +48,37 @@ checks:
     solver: lagrangian
     order: 1.8
     about: issue 5 - max over labels of |X - X_exact| / A after ten periods, second order in dt (measured 6.6e-4, 1.7e-4, 4.2e-5 for dt = 0.002, 0.001, 0.0005)
-  - metric: phase_speed_error
+  - metric: phase_speed_error_native
     solver: lagrangian
     below: 1.0e-4
     about: issue 5 - the surface's first Fourier mode travels at sqrt(g/k) within 1e-4 (measured 1.0e-5 at the default level, dt = 0.002)
   - metric: jacobian_error_max
     solver: lagrangian
+    kind: residual
     below: 1.0e-11
     about: issue 5 - J = J0 at the Newton tolerance (1e-12) in every cell at every step
   - metric: cauchy_invariant_drift_max
     solver: lagrangian
-    below: 1.0e-9
-    about: issue 5 - the Cauchy invariant J w of every cell at its value at t = 0 to round-off, over the invariant's scale 2 omega (kA)^2 (measured 6.8e-12 and 1.5e-11 at kA = 0.3, 7.2e-11 at kA = 0.1; the floor is the round-off of the velocity differences over dt through the spectral derivatives, which falls as kA while the invariant falls as (kA)^2)
+    kind: residual
+    below: 1.0e-10
+    about: issue 5 - the Cauchy invariant J w of every cell at its value at t = 0 to round-off, over the invariant's scale 2 omega (kA)^2 (measured 6.8e-12 and 1.5e-11 at kA = 0.3, 7.2e-11 at kA = 0.1; the floor is the round-off of the velocity differences over dt through the spectral derivatives, which falls as kA while the invariant falls as (kA)^2; it grows as 1/dt, so the bound (it was 1e-9) leaves a factor 3 over the 3e-11 that dt = 0.0005 gives by that growth)
   - metric: energy_drift
     solver: lagrangian
     levels: [1]
     below: 1.0e-6
     about: issue 5 - the energy balance over ten periods, relative to E_kin(0) - the energy of each step at its midpoint against the first step's plus the work of the prescribed bottom line (measured at dt = 0.002, 0.001, 0.0005 - kA = 0.3 7.6e-9, 2.1e-9, 1.9e-9; kA = 0.6 6.4e-7 at dt = 0.002 and 1.6e-7 at dt = 0.001, the level checked)
+  - metric: velocity_difference_l2
+    solver: sph
+    against: lagrangian
+    below: 0.27
+    about: "implied by SPH's own reference bounds on this wave: after ten periods amplitude ratio 0.5 and a 2 % period error (1.26 rad of phase) make a surface velocity difference |1 - 0.5 e^{1.26 i}| omega A = 0.97 omega A, times 0.28, the RMS over the box of the e^{kb} decay (k = 2 pi, depth 1): 0.27 omega A. Measured 0.149 (ratio 0.74, 0.7 % period error predict 0.13)"
+  - metric: velocity_difference_l2
+    solver: sph
+    against: exact
+    below: 0.27
+    about: "as against the label solver: SPH's reference bounds (amplitude ratio 0.5, period 2 %) imply 0.27 omega A RMS over the box after ten periods; measured 0.148"
+  - metric: velocity_difference_l2
+    solver: lagrangian
+    against: exact
+    below: 4.0e-4
+    about: "the label solver's position error after ten periods (6.6e-4 A at dt = 0.002, position_error_max) carried to the velocity, 6.6e-4 omega A at the surface times the RMS weight 0.28 of e^{kb} over the box, is 1.9e-4; measured 1.7e-4, the bound about twice that"

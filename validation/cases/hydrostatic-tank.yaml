@@ -34,3 +34,8 @@ checks:
     solver: sph
     below: 0.02
     about: issue 6 - p within 2 % of rho g (H - y) (relative L2 over the particles more than one kernel support below the surface)
+  - metric: velocity_difference_l2
+    solver: sph
+    against: exact
+    below: 1.5e-2
+    about: "rest against rest, in units of sqrt(g H): the largest RMS difference is SPH's start-up transient (7.0e-3 at t = 1 s, 3e-5 by t = 20 s, where max_velocity judges it); the bound is about twice the measured"

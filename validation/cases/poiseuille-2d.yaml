@@ -34,9 +34,26 @@ checks:
     about: second order against the start-up series at t = 1 (10, 20, 40 cells across, dt ~ h)
   - metric: divergence_max
     solver: eulerian
+    kind: residual
     below: 1.0e-10
-    about: the divergence after every projection, max h |div u| / |u|max
+    about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge
   - metric: velocity_error_l2
     solver: sph
     below: 0.02
     about: issue 6 - the profile at t = 1 (steady to 5e-5) within 2 % of the start-up solution, relative L2 on 64^2 points
+  - metric: velocity_difference_l2
+    solver: sph
+    against: eulerian
+    below: 4.0e-3
+    about: "SPH (20^2) against the Eulerian solver's finest run (8 x 40), largest RMS difference over the output times in units of the peak speed a H^2 / 8 nu; guards the measured 1.9e-3 (about half the bound)"
+  - metric: velocity_difference_l2
+    solver: sph
+    against: exact
+    below: 4.0e-3
+    about: "SPH (20^2) against the start-up series on the sample grid; guards the measured 1.9e-3 (about half the bound); velocity_error_l2 holds SPH to issue 6's 2 % at t = 1"
+  - metric: velocity_difference_l2
+    solver: eulerian
+    levels: [2]
+    against: exact
+    below: 3.0e-4
+    about: "the Eulerian solver's finest run (8 x 40) against the start-up series on the sample grid; guards the measured 1.6e-4 (about half the bound); its order in h is judged by velocity_error_l2"

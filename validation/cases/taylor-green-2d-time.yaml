@@ -27,5 +27,6 @@ checks:
     about: second order in time at a fixed 256^2 grid (fixed dt 1e-3, 5e-4, 2.5e-4; 2 nu k^2 dt from 0.32 to 0.08)
   - metric: divergence_max
     solver: eulerian
+    kind: residual
     below: 1.0e-10
-    about: the divergence after every projection, max h |div u| / |u|max
+    about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge

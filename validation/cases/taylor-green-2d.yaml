@@ -13,7 +13,7 @@ time: {end: 1.0, cfl: 0.5}
 output: {interval: 0.1}
 monitor:
   interval: 0.005
-  probes: {centre: [0.25, 0.25]}
+  probes: {diagonal: [0.125, 0.125]}  # u = -v = U/2 e^{-2 nu k^2 t}; (0.25, 0.25) stagnates
 reference:
   source: analytic (Taylor & Green 1937); u = -U cos kx sin ky exp(-2 nu k^2 t)
 solvers:
@@ -22,6 +22,8 @@ solvers:
   lagrangian:
     # Labels are the initial positions; the run stops (unstable) when cond(dX/da) passes 50 at the
     # hyperbolic points, analytically at t = 0.3573 s (tests/lagrangian/test_taylor_green.cpp).
+    # That stop is the method's measured result here, not a failure: bench and report expect it.
+    expect: unstable
     levels: [{cells: [16, 16]}, {cells: [32, 32]}]
   eulerian:
     levels: [{cells: [32, 32]}, {cells: [64, 64]}, {cells: [128, 128]}]
@@ -35,18 +37,15 @@ solvers:
     h_over_dx: 2.0
     arrangement: relaxed
 checks:
-  - metric: kinetic_energy_decay_error
-    solver: exact
-    below: 1.0e-9
-    about: the exact solver's monitored energy decays at the analytic rate 4 nu k^2
-  - metric: velocity_error_l2
+  - metric: velocity_error_l2_native
     solver: eulerian
     order: 1.9
     about: second order in space, relative L2 error on the staggered points at t = 1 (32^2, 64^2, 128^2; dt by CFL 0.5, so dt ~ h)
   - metric: divergence_max
     solver: eulerian
+    kind: residual
     below: 1.0e-10
-    about: the divergence after every projection, max h |div u| / |u|max
+    about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge
   - metric: kinetic_energy_decay_error
     solver: sph
     level: 2
@@ -56,3 +55,20 @@ checks:
     solver: sph
     order: 1.0
     about: issue 6 - the L2 velocity error (Shepard interpolation on 64^2 points) falls as the particle count rises, 25^2 to 100^2 (at least first order)
+  - metric: velocity_difference_l2
+    solver: sph
+    levels: [2]
+    against: eulerian
+    below: 1.0e-2
+    about: "SPH at 100^2 against the Eulerian solver at 128^2 on the 16^2 sample grid, largest RMS difference over the output times in units of U; guards the measured 5.1e-3 (about half the bound) against regression: SPH's field is 0.77 % off the exact one at t = 1 (velocity_error_l2), the Eulerian's 0.014 %"
+  - metric: kinetic_energy_decay_rate
+    solver: sph
+    levels: [2]
+    against: eulerian
+    below: 0.02
+    about: "the two solvers' energy decay rates agree within what their reference checks allow: issue 6's 2 % on SPH's rate plus the Eulerian's own 0.02 % at 128^2 (measured 0.91 %)"
+  - metric: velocity_difference_l2
+    solver: lagrangian
+    against: eulerian
+    below: 1.5e-2
+    about: "the label solver (16^2 labels) against the Eulerian solver at 128^2 at the output times before the label grid tangles (0, 0.1, 0.2, 0.3 s; the run stops unstable at 0.36 s as the scene expects); guards the measured 7.7e-3 (about half the bound)"

@@ -26,8 +26,12 @@ class ExactSolver : public Solver {
                                    initial_name(scene.initial)));
   }
 
+  // The solution the solver evaluates, described by itself.
   std::vector<Term> terms(const Scene& scene) const override {
-    return {{"closed-form solution", initial_name(scene.initial)}};
+    if (flow_ && scene_ == &scene) return {{"closed-form solution", flow_->describe()}};
+    const auto flow = make_exact_flow(scene);
+    if (!flow) return {};
+    return {{"closed-form solution", flow->describe()}};
   }
 
   std::vector<StabilityBound> bounds(const Scene&, const Resolution&) const override { return {}; }

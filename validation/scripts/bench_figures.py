@@ -2,8 +2,11 @@
 """Figures of a Parallax benchmark, from bench.csv and the runs' monitor.csv files.
 
 For each scene: <scene>_error_vs_cost.png (the error metrics against the median wall time, log-log: the
-speed-accuracy trade; with several solvers, the metrics two or more of them report, when there are any) and <scene>_series.png (the key time series of every solver's
-finest level overlaid, the exact solution dashed).
+speed-accuracy trade; with several solvers, the metrics two or more of them report, when there are any;
+the solvers' own estimators, *_native, are left out) and <scene>_series.png (the key time series of every
+solver's finest level overlaid, the exact solution dashed). Every measured run is drawn: one that ended
+ok, and one that stopped unstable where the scene expects it (open markers, "stopped unstable at t = ..."
+in the legend; its errors are those of the time it reached).
 
 usage: bench_figures.py BENCH_CSV OUT_DIR
 """
@@ -30,8 +33,27 @@ def number(text):
 
 
 def is_error(column):
+    if "_native" in column:
+        return False
     return column.startswith("error:") or (column.startswith("metric:") and
                                            ("error" in column or "deviation" in column))
+
+
+def measured(row):
+    """An ok run, or one that stopped unstable as the scene expects (bench.csv's `measured`)."""
+    if "measured" in row and row["measured"] != "":
+        return row["measured"] == "1"
+    return row["status"] == "ok" or (row["status"] == "unstable" and row.get("expect") == "unstable")
+
+
+def stopped_early(row):
+    return row["status"] == "unstable" and measured(row)
+
+
+def stop_note(rows):
+    """' (stopped unstable at t = ...)' for the solver's runs that did, else ''."""
+    times = sorted({f"{number(r.get('time_s')):.3g}" for r in rows if stopped_early(r)})
+    return f" (stopped unstable at t = {', '.join(times)} s)" if times else ""
 
 
 def error_vs_cost(scene, rows, out_dir):
@@ -41,29 +63,43 @@ def error_vs_cost(scene, rows, out_dir):
     solvers = sorted({r["solver"] for r in rows})
 
     def reporting(column):
-        return {r["solver"] for r in rows if r["status"] == "ok" and number(r[column]) > 0}
+        return {r["solver"] for r in rows if measured(r) and number(r[column]) > 0}
 
     shared = [c for c in columns if len(reporting(c)) >= 2]
     if shared:
         columns = shared  # side by side: what the solvers have in common
     markers = "osD^v<>px*"
     for si, solver in enumerate(solvers):
-        mine = sorted((r for r in rows if r["solver"] == solver and r["status"] == "ok"),
+        mine = sorted((r for r in rows if r["solver"] == solver and measured(r)),
                       key=lambda r: int(r["level"]))
         for mi, column in enumerate(columns):
-            pts = [(number(r["wall_median_s"]), number(r[column])) for r in mine]
-            pts = [(w, e) for w, e in pts if w > 0 and e > 0 and math.isfinite(e)]
+            pts = [(number(r["wall_median_s"]), number(r[column]), stopped_early(r)) for r in mine]
+            pts = [p for p in pts if p[0] > 0 and p[1] > 0 and math.isfinite(p[1])]
             if not pts:
                 continue
-            label = f"{solver}: {column.split(':', 1)[1]}"
-            ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker=markers[mi % len(markers)],
-                      color=COLOURS.get(solver, f"C{si}"), label=label)
+            colour = COLOURS.get(solver, f"C{si}")
+            marker = markers[mi % len(markers)]
+            early = any(p[2] for p in pts)
+            label = f"{solver}: {column.split(':', 1)[1]}{stop_note(mine)}"
+            # Open markers and a dashed line: runs that stopped unstable as the scene expects.
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], color=colour, label=label,
+                      marker=marker, linestyle="--" if early else "-",
+                      markerfacecolor="none" if early else colour)
             drawn += 1
     if not drawn:
         plt.close(fig)
         return None
+    # A solver that ran but has no positive error to draw still gets its legend line.
+    for si, solver in enumerate(solvers):
+        labels = [h.get_label() for h in ax.get_lines()]
+        if any(lab.startswith(solver + ":") for lab in labels):
+            continue
+        if not any(r["solver"] == solver and measured(r) for r in rows):
+            continue
+        why = "the reference: no error to draw" if solver == "exact" else "no error metric in common"
+        ax.plot([], [], color=COLOURS.get(solver, f"C{si}"), marker="o", label=f"{solver}: {why}")
     ax.set_xlabel("wall time per run, median (s)")
-    ax.set_ylabel("error")
+    ax.set_ylabel("error (relative)")
     ax.set_title(f"{scene}: error against cost (each point one level)")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=7)
@@ -87,7 +123,7 @@ def read_monitor(path):
 def series(scene, rows, out_dir):
     finest = {}
     for r in rows:
-        if r["status"] != "ok":
+        if not measured(r):
             continue
         best = finest.get(r["solver"])
         if best is None or int(r["level"]) > int(best["level"]):
@@ -113,7 +149,11 @@ def series(scene, rows, out_dir):
                 continue
             style = dict(color="black", linestyle="--", linewidth=1.2) if solver == "exact" else \
                 dict(color=COLOURS.get(solver), linewidth=1.0)
-            ax.plot(data["t"], data[name], label=f"{solver} (level {finest[solver]['level']})", **style)
+            label = f"{solver} (level {finest[solver]['level']}){stop_note([finest[solver]])}"
+            ax.plot(data["t"], data[name], label=label, **style)
+            if stopped_early(finest[solver]) and data["t"]:  # where it stopped: an open marker
+                ax.plot([data["t"][-1]], [data[name][-1]], marker="o", markerfacecolor="none",
+                        color=style["color"], linestyle="none")
         ax.set_ylabel(name)
         ax.grid(True, alpha=0.3)
     axes[0, 0].legend(fontsize=7)
