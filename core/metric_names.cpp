@@ -14,11 +14,12 @@ const std::vector<std::string>& metric_names() {
       "divergence_max", "front_position_error_max", "max_velocity", "pressure_profile_error",
       "interactions_per_second", "cell_steps_per_second",
       // solver-specific diagnostics reported beside them
-      "pressure_error_l2", "kinetic_energy", "kinetic_energy_decay_rate", "poisson_iterations_mean",
-      "poisson_iterations_max", "mean_current_error", "orbit_radius_error", "wave_decay_rate",
-      "hourglass_energy_max", "distortion_time", "distortion_max", "particles_lost",
-      "particle_steps_per_second", "label_steps_per_second", "weber_invariant_error_max",
-      "isobar_deviation_max", "volume_drift", "density_error_max", "wave_amplitude_ratio",
+      "pressure_error_l2_native", "kinetic_energy", "kinetic_energy_decay_rate",
+      "poisson_iterations_mean", "poisson_iterations_max", "mean_current_error",
+      "orbit_radius_error", "wave_decay_rate", "hourglass_energy_max", "distortion_time",
+      "distortion_max", "particles_lost", "particle_steps_per_second", "label_steps_per_second",
+      "weber_invariant_error_max", "isobar_deviation_max", "volume_drift", "density_error_max",
+      "wave_amplitude_ratio",
       // lagrangian: the pointwise J error, the drift of the discrete Cauchy and Kelvin invariants
       "jacobian_pointwise_error_max", "cauchy_invariant_drift_max", "circulation_drift_max",
       "shake_iterations_mean", "node_alternation_energy_max",
@@ -43,7 +44,10 @@ const std::vector<std::string>& metric_names() {
       "kinetic_energy_decay_rate_native",
       // cross checks: two solvers' velocity sampled on one grid, the largest relative L2
       // difference over the output times they share
-      "velocity_difference_l2"};
+      "velocity_difference_l2",
+      // the cavity at Re 1000: centre-line extrema and their largest deviation from Botella &
+      // Peyret (1998)
+      "centreline_u_min", "centreline_v_max", "centreline_v_min", "botella_max_deviation"};
   return names;
 }
 

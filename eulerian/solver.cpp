@@ -220,7 +220,7 @@ class EulerianSolver : public Solver {
       m["velocity_error_l2_native"] =
           velocity_error_l2(*layout_, stepper_->velocity_local(), *exact_, t);
       if (!scene_->initial_as<PoiseuilleState>() && st.steps > 0) {
-        m["pressure_error_l2"] =
+        m["pressure_error_l2_native"] =
             pressure_error_l2(*layout_, stepper_->pressure(), *exact_, scene_->fluid.density,
                               t - 0.5 * stepper_->last_dt());
       }

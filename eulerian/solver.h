@@ -21,10 +21,10 @@
 // cylinder sheds at 2.3 times its Strouhal number without blowing up): a scene asking for more
 // than CFL 1 is refused.
 //
-// Pressure: M phi = -V D u* / dt, M = -V D G, solved to an absolute tolerance that bounds the RMS
-// divergence after projection, h |D u| / U, by `divergence_tolerance` (default 1e-12): CG with
-// geometric multigrid on the DMDA hierarchy (default, multigrid.h) or hypre BoomerAMG (the one for
-// the assembled operator of cut cells), set up once,
+// Pressure: M phi = -V D u* / dt, M = -V D G, solved until the largest divergence after
+// projection, max h |D u| / U, is below the option `divergence_tolerance` (settings.cpp): CG with
+// geometric multigrid on the DMDA hierarchy (multigrid.h) or hypre BoomerAMG (the one for the
+// assembled operator of cut cells; `pressure_solver: auto` picks it there), set up once,
 // previous increment as the initial guess, constant null space where no boundary fixes p; FFTW for
 // boxes periodic in every direction (poisson.h).
 //

@@ -47,7 +47,7 @@ void add_pressure_metrics(Metrics& m, const LabelGrid& grid, const LabelFlow& fl
   const double err = total[2] - mean * total[1] * total[1] / total[0];
   const double norm = total[4] - mean * total[3] * total[3] / total[0];
   // Round-off can leave err a hair below zero; a NaN stays NaN (std::max(0.0, NaN) is 0).
-  m["pressure_error_l2"] = norm > 0 ? std::sqrt((err < 0.0 ? 0.0 : err) / norm) : NAN;
+  m["pressure_error_l2_native"] = norm > 0 ? std::sqrt((err < 0.0 ? 0.0 : err) / norm) : NAN;
   if (!wave) return;
   std::vector<double> ghi(rows), gneg(rows);
   MPI_Allreduce(hi.data(), ghi.data(), rows, MPI_DOUBLE, MPI_MAX, world());

@@ -375,7 +375,7 @@ Metrics SpectralLabelSolver::metrics() const {
       norm += grid_->na() * exact * exact;
       spread = max_or_nan(spread, p.row(j).maxCoeff() - p.row(j).minCoeff());
     }
-    m["pressure_error_l2"] = norm > 0 ? std::sqrt(err / norm) : NAN;
+    m["pressure_error_l2_native"] = norm > 0 ? std::sqrt(err / norm) : NAN;
     m["isobar_deviation_max"] = spread / (rho_ * g_ * wave.amplitude());
   }
   if (std::isfinite(distortion_time_)) m["distortion_time"] = distortion_time_;

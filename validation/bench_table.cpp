@@ -105,7 +105,7 @@ std::string short_name(const std::string& metric) {
       {"front_position_error_max", "front max"},
       {"ghia_max_deviation", "Ghia max"},
       {"pressure_profile_error", "p profile"},
-      {"pressure_error_l2", "p L2"},
+      {"pressure_error_l2_native", "p L2"},
       {"density_error_max", "rho max"},
       {"isobar_deviation_max", "isobar max"},
       {"jacobian_pointwise_error_max", "J pt max"},

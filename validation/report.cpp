@@ -107,6 +107,7 @@ SceneReport report_scene(const std::string& file, const ReportOptions& o) {
   SceneReport r{load_scene_file(file), file};
   const auto runs_root = (o.from.empty() ? o.out / "runs" : o.from / "runs") / r.scene.name;
   for (const auto& solver : checked_solvers(r.scene, o)) {
+    r.plan[solver];  // a solver with no level in a quick report: its checks are shown as not run
     for (int level : report_levels(r.scene, solver, o.quick)) {
       ChildRun child{file,  solver,
                      level, runs_root / fmt::format("{}-L{}", solver, level),

@@ -205,7 +205,13 @@ std::string orders_table(const SceneReport& r) {
   std::string out = "<table><tr><th>solver</th><th>metric</th><th>observed order</th></tr>\n";
   for (const auto& [solver, metrics] : r.orders) {
     for (const auto& [m, order] : metrics) {
-      out += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.2f}</td></tr>\n", solver, m, order);
+      // Ghia's tables come from a 129^2 grid: their own error (about 1e-2 of the lid speed at
+      // Re 1000 against Botella & Peyret's spectral extrema) dominates a fine run's deviation.
+      const char* note = m == "ghia_max_deviation"
+                             ? " (the reference's own error dominates: Ghia's 129^2 tables)"
+                             : "";
+      out +=
+          fmt::format("<tr><td>{}</td><td>{}{}</td><td>{:.2f}</td></tr>\n", solver, m, note, order);
     }
   }
   return out + "</table>\n";

@@ -110,6 +110,44 @@ double ghia_max_deviation(const Scene& s, const Solver& solver) {
                   deviation_along(s, solver, v, false, column));
 }
 
+namespace {
+
+// The extremum of a centre-line velocity component: sampled at 1001 points, then refined by the
+// parabola through the extreme sample and its two neighbours.
+double centreline_extremum(const Scene& s, const Solver& solver, bool vertical, int component,
+                           double sign) {
+  const int n = 1001;
+  std::vector<Vec> points, u(n);
+  for (int i = 0; i < n; ++i) {
+    const double w = static_cast<double>(i) / (n - 1);
+    points.push_back(vertical ? box_point(s, 0.5, w) : box_point(s, w, 0.5));
+  }
+  solver.sample_velocity(points, u);
+  std::vector<double> f(n);
+  for (int i = 0; i < n; ++i) f[i] = sign * u[i][component] / velocity_scale(s);
+  if (std::any_of(f.begin(), f.end(), [](double v) { return !std::isfinite(v); })) return NAN;
+  const auto best = static_cast<int>(std::max_element(f.begin(), f.end()) - f.begin());
+  if (best == 0 || best == n - 1) return sign * f[best];
+  const double a = f[best - 1], b = f[best], c = f[best + 1], curve = a - 2 * b + c;
+  const double peak = curve < 0 ? b - 0.125 * (c - a) * (c - a) / curve : b;
+  return sign * peak;
+}
+
+}  // namespace
+
+Metrics botella_peyret_extrema(const Scene& s, const Solver& solver) {
+  const Table ref = read_table(reference_dir() / "botella_peyret_1998_cavity_re1000_extrema.csv");
+  const auto value = ref.column("value");
+  Metrics m;
+  m["centreline_u_min"] = centreline_extremum(s, solver, true, 0, -1.0);
+  m["centreline_v_max"] = centreline_extremum(s, solver, false, 1, 1.0);
+  m["centreline_v_min"] = centreline_extremum(s, solver, false, 1, -1.0);
+  m["botella_max_deviation"] = max_or_nan(max_or_nan(std::abs(m["centreline_u_min"] - value.at(0)),
+                                                     std::abs(m["centreline_v_max"] - value.at(1))),
+                                          std::abs(m["centreline_v_min"] - value.at(2)));
+  return m;
+}
+
 std::vector<Vec> fluid_samples(const Scene& s, int n, double t) {
   const auto flow = make_exact_flow(s);
   const Vec margin(0.0, s.domain.length(1) / n, 0.0);
@@ -175,6 +213,7 @@ void taylor_green_decay(const Scene& s, const Solver& solver, const MonitorLog& 
 Metrics run_metrics(const Scene& s, const Solver& solver, const MonitorLog& log) {
   Metrics m = solver.metrics();
   if (s.reference.ghia) m["ghia_max_deviation"] = ghia_max_deviation(s, solver);
+  if (s.reference.ghia && *s.reference.ghia == "Re1000") m.merge(botella_peyret_extrema(s, solver));
   // The shared estimators: one formula on the same points and times for every solver, replacing
   // any value a solver reports under the same name (its own estimator is named *_native).
   const bool exact = solver.name() == "exact";

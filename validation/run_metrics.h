@@ -15,6 +15,10 @@ Metrics run_metrics(const Scene& scene, const Solver& solver, const MonitorLog& 
 
 // Pieces, exposed for tests.
 double ghia_max_deviation(const Scene& scene, const Solver& solver);
+// The lid-driven cavity at Re = 1000 against Botella & Peyret's (1998) Chebyshev solution: the
+// extrema of u on x = 1/2 and of v on y = 1/2 (centreline_u_min, centreline_v_max,
+// centreline_v_min, in lid speeds) and the largest deviation of the three (botella_max_deviation).
+Metrics botella_peyret_extrema(const Scene& scene, const Solver& solver);
 // The common sample points: the cell centres of an n x n grid of the box that lie in the exact
 // flow's fluid at time t, and still do one sample spacing higher (so that a solver whose free
 // surface differs from the exact one by less than that has fluid there too).

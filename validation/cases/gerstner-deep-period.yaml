@@ -34,7 +34,7 @@ checks:
     solver: lagrangian
     order: 1.8
     about: the mass-weighted L2 velocity error of the labels at second order (measured 0.050, 0.012, 0.0029)
-  - metric: pressure_error_l2
+  - metric: pressure_error_l2_native
     solver: lagrangian
     order: 1.8
     about: the pressure (multiplier plus rho g . X) against Gerstner's p(b) at second order (measured 8.4e-4, 2.0e-4, 5.0e-5)

@@ -60,8 +60,8 @@ checks:
   - metric: cauchy_invariant_drift_max
     solver: lagrangian
     kind: residual
-    below: 1.0e-10
-    about: issue 5 - the Cauchy invariant J w of every cell at its value at t = 0 to round-off, over the invariant's scale 2 omega (kA)^2 (measured 6.8e-12 and 1.5e-11 at kA = 0.3, 7.2e-11 at kA = 0.1; the floor is the round-off of the velocity differences over dt through the spectral derivatives, which falls as kA while the invariant falls as (kA)^2; it grows as 1/dt, so the bound (it was 1e-9) leaves a factor 3 over the 3e-11 that dt = 0.0005 gives by that growth)
+    below: 5.0e-10
+    about: issue 5 - the Cauchy invariant J w of every cell at its value at t = 0 to round-off, over the invariant's scale 2 omega (kA)^2 (measured 6.9e-12 and 1.5e-11 at dt = 0.002, 0.001 with kA = 0.3, 1.3e-10 at dt = 0.001 with kA = 0.1, the ten-period test at one tenth; the floor is the round-off of the velocity differences over dt through the spectral derivatives, which falls as kA while the invariant falls as (kA)^2, and grows as 1/dt; the bound, 1e-9 before, leaves a factor 2 over the 2.6e-10 that kA = 0.1 at dt = 0.0005 gives by that growth)
   - metric: energy_drift
     solver: lagrangian
     levels: [1]
