@@ -48,12 +48,7 @@ bool is_measured(const Summary& s, const std::string& expect) {
 // Each measured run against the other solvers' finest measured run, at the end time (or the
 // output time both reached that is closest to it), on the common probe grid.
 void cross_validate(std::vector<BenchRow>& rows) {
-  std::map<std::string, const BenchRow*> finest;
-  for (const auto& r : rows) {
-    if (!r.measured()) continue;
-    auto& f = finest[r.solver];
-    if (!f || r.level > f->level) f = &r;
-  }
+  const auto finest = finest_measured(rows);
   std::map<std::filesystem::path, Samples> cache;
   auto samples_of = [&](const BenchRow& r) -> const Samples* {
     const auto file = r.dir / "samples.csv";
@@ -64,7 +59,8 @@ void cross_validate(std::vector<BenchRow>& rows) {
   for (auto& r : rows) {
     const Samples* mine = r.measured() ? samples_of(r) : nullptr;
     if (!mine) continue;
-    for (const auto& [other, best] : finest) {
+    for (const BenchRow* best : finest) {
+      const std::string& other = best->solver;
       if (other == r.solver) continue;
       const Samples* theirs = samples_of(*best);
       if (theirs) r.differences[other] = relative_l2_difference(*mine, *theirs, r.summary.time);
@@ -75,15 +71,14 @@ void cross_validate(std::vector<BenchRow>& rows) {
 // The scenes' checks on the levels this bench ran (the first repeat of each); prints the verdicts
 // and returns how many failed. A bench with --set changes the scene the checks were written for,
 // so it judges none.
-int judge_bench_checks(const std::vector<std::string>& scene_files,
-                       const std::vector<BenchRow>& rows, const BenchOptions& o) {
+int judge_bench_checks(const std::vector<Scene>& scenes, const std::vector<BenchRow>& rows,
+                       const BenchOptions& o) {
   if (!o.overrides.empty()) {
     fmt::print("checks: not judged (--set changes the scenes they were written for)\n");
     return 0;
   }
   int failed = 0;
-  for (const auto& file : scene_files) {
-    const Scene scene = load_scene_file(file);
+  for (const Scene& scene : scenes) {
     SceneRuns runs;
     RunPlan plan;
     for (const auto& r : rows) {
@@ -116,6 +111,21 @@ int judge_bench_checks(const std::vector<std::string>& scene_files,
 }
 
 }  // namespace
+
+std::vector<const BenchRow*> finest_measured(const std::vector<BenchRow>& rows) {
+  std::vector<const BenchRow*> out;
+  for (const auto& r : rows) {
+    if (!r.measured()) continue;
+    const auto f = std::find_if(out.begin(), out.end(),
+                                [&](const BenchRow* b) { return b->solver == r.solver; });
+    if (f == out.end()) {
+      out.push_back(&r);
+    } else if (r.level > (*f)->level) {
+      *f = &r;
+    }
+  }
+  return out;
+}
 
 double BenchRow::wall_median() const {
   return median(walls);
@@ -157,8 +167,9 @@ std::map<std::string, double> shared_error_metrics(const Summary& s) {
 
 int run_bench(const std::vector<std::string>& scene_files, const BenchOptions& o) {
   std::vector<BenchRow> all;
+  std::vector<Scene> scenes;
   for (const auto& file : scene_files) {
-    const Scene scene = load_scene_file(file, o.overrides);
+    const Scene& scene = scenes.emplace_back(load_scene_file(file, o.overrides));
     std::vector<BenchRow> rows;
     for (const auto& name : solver_names()) {
       if (!o.solvers.empty() &&
@@ -172,11 +183,10 @@ int run_bench(const std::vector<std::string>& scene_files, const BenchOptions& o
         continue;
       }
       const int run_ranks = solver->distributed(scene) ? o.ranks : 1;
-      const SolverBlock* block = scene.solver(name);
       for (int level : levels_to_run(scene, name, o)) {
         BenchRow row;
         row.scene = scene.name, row.solver = name, row.level = level;
-        row.expect = block ? block->expect : "ok";
+        row.expect = expected_status(scene, name);
         for (int k = 0; k < o.repeat; ++k) {
           const auto dir =
               o.out / scene.name / fmt::format("{}-L{}", name, level) / fmt::format("r{}", k);
@@ -213,7 +223,7 @@ int run_bench(const std::vector<std::string>& scene_files, const BenchOptions& o
   const auto failed =
       std::count_if(all.begin(), all.end(), [](const BenchRow& r) { return r.failed(); });
   if (failed > 0) fmt::print("{} run(s) failed or stopped unexpectedly\n", failed);
-  const int failed_checks = judge_bench_checks(scene_files, all, o);
+  const int failed_checks = judge_bench_checks(scenes, all, o);
   return failed > 0 || failed_checks > 0 ? 2 : 0;
 }
 

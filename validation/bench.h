@@ -46,6 +46,9 @@ struct BenchRow {
   std::string status_text() const;  // "ok", "unstable (expected)", "unstable", "failed"
 };
 
+// Each solver's finest measured run among `rows`, in the order the solvers first appear.
+std::vector<const BenchRow*> finest_measured(const std::vector<BenchRow>& rows);
+
 // The metrics of a row that measure an error (its `errors` and every metric named *error* or
 // *deviation*), for the error-against-cost figure.
 std::map<std::string, double> error_metrics(const Summary& summary);

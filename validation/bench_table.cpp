@@ -105,7 +105,6 @@ std::string short_name(const std::string& metric) {
       {"front_position_error_max", "front max"},
       {"ghia_max_deviation", "Ghia max"},
       {"pressure_profile_error", "p profile"},
-      {"pressure_error_l2_native", "p L2"},
       {"density_error_max", "rho max"},
       {"isobar_deviation_max", "isobar max"},
       {"jacobian_pointwise_error_max", "J pt max"},
@@ -129,14 +128,17 @@ std::string short_name(const std::string& metric) {
 
 using Table = std::vector<std::vector<std::string>>;
 
+std::size_t column_width(const Table& table, std::size_t c) {
+  std::size_t w = 0;
+  for (const auto& line : table) w = std::max(w, line[c].size());
+  return w;
+}
+
 // The chosen columns of a table, aligned: text columns (`left`) to the left, numbers to the right.
 std::string render(const Table& table, const std::vector<std::size_t>& columns,
                    const std::vector<bool>& left) {
-  std::vector<std::size_t> width(columns.size(), 0);
-  for (const auto& line : table) {
-    for (std::size_t c = 0; c < columns.size(); ++c)
-      width[c] = std::max(width[c], line[columns[c]].size());
-  }
+  std::vector<std::size_t> width;
+  for (std::size_t c : columns) width.push_back(column_width(table, c));
   std::string out;
   for (const auto& line : table) {
     std::string text = " ";
@@ -149,12 +151,6 @@ std::string render(const Table& table, const std::vector<std::size_t>& columns,
     out += text + "\n";
   }
   return out;
-}
-
-std::size_t column_width(const Table& table, std::size_t c) {
-  std::size_t w = 0;
-  for (const auto& line : table) w = std::max(w, line[c].size());
-  return w;
 }
 
 // Words joined into lines of at most table_width characters, each line starting with `indent`.
@@ -186,24 +182,17 @@ double interpolate(const std::vector<std::pair<double, double>>& pts, double t) 
 }
 
 std::string differences_matrix(const std::vector<BenchRow>& mine) {
-  std::vector<std::string> solvers;
-  std::map<std::string, const BenchRow*> finest;
-  for (const auto& r : mine) {
-    if (!r.measured()) continue;
-    auto& f = finest[r.solver];
-    if (!f) solvers.push_back(r.solver);
-    if (!f || r.level > f->level) f = &r;
-  }
-  bool any = false;
-  for (const auto& [solver, row] : finest) any = any || !row->differences.empty();
-  if (!any || solvers.size() < 2) return "";
+  const auto finest = finest_measured(mine);
+  const bool any = std::any_of(finest.begin(), finest.end(),
+                               [](const BenchRow* r) { return !r->differences.empty(); });
+  if (!any || finest.size() < 2) return "";
   Table table = {{""}};
-  for (const auto& s : solvers) table[0].push_back(s);
-  for (const auto& a : solvers) {
-    std::vector<std::string> line = {fmt::format("{} L{}", a, finest[a]->level)};
-    for (const auto& b : solvers) {
-      const auto& d = finest[a]->differences;
-      line.push_back(a == b ? "" : d.count(b) ? percent(d.at(b)) : "-");
+  for (const BenchRow* b : finest) table[0].push_back(b->solver);
+  for (const BenchRow* a : finest) {
+    std::vector<std::string> line = {fmt::format("{} L{}", a->solver, a->level)};
+    for (const BenchRow* b : finest) {
+      const auto& d = a->differences;
+      line.push_back(a == b ? "" : d.count(b->solver) ? percent(d.at(b->solver)) : "-");
     }
     table.push_back(line);
   }

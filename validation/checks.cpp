@@ -42,6 +42,12 @@ std::vector<LevelRun> run_levels(const Scene& scene, const std::string& solver_n
   return out;
 }
 
+std::string bound_text(const Check& c) {
+  if (c.order) return fmt::format(">= {:.3g} (order)", *c.order);
+  if (c.below && c.above) return fmt::format("in [{:.6g}, {:.6g}]", *c.above, *c.below);
+  return c.below ? fmt::format("<= {:.4g}", *c.below) : fmt::format(">= {:.4g}", *c.above);
+}
+
 std::string expected_status(const Scene& scene, const std::string& solver) {
   const SolverBlock* block = scene.solver(solver);
   return block ? block->expect : std::string("ok");
@@ -124,12 +130,6 @@ bool planned(const RunPlan& plan, const std::string& solver, int level) {
   const auto it = plan.find(solver);
   return it != plan.end() &&
          std::find(it->second.begin(), it->second.end(), level) != it->second.end();
-}
-
-std::string bound_text(const Check& c) {
-  if (c.order) return fmt::format(">= {:.3g} (order)", *c.order);
-  if (c.below && c.above) return fmt::format("in [{:.6g}, {:.6g}]", *c.above, *c.below);
-  return c.below ? fmt::format("<= {:.4g}", *c.below) : fmt::format(">= {:.4g}", *c.above);
 }
 
 // One check of one solver: what it needs from the plan, then the runs, then the verdict.

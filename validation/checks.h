@@ -74,6 +74,9 @@ double velocity_difference_l2(const Scene& scene, const std::filesystem::path& a
 std::vector<CheckOutcome> judge_checks(const Scene& scene, const SceneRuns& runs,
                                        const RunPlan& plan);
 
+// The bound of a check as text: "<= 0.02", "in [5.57, 5.59]", ">= 1.9 (order)".
+std::string bound_text(const Check& check);
+
 // The expected end of a solver's runs on a scene: its block's `expect` ("ok" by default).
 std::string expected_status(const Scene& scene, const std::string& solver);
 

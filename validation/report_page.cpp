@@ -58,12 +58,6 @@ std::string provenance(const ReportOptions& o) {
       mode, now_text());
 }
 
-std::string bound_text(const Check& c) {
-  if (c.order) return fmt::format("order &ge; {:g}", *c.order);
-  if (c.below && c.above) return fmt::format("in [{:g}, {:g}]", *c.above, *c.below);
-  return c.below ? fmt::format("&le; {:g}", *c.below) : fmt::format("&ge; {:g}", *c.above);
-}
-
 const std::map<CheckOutcome::Verdict, const char*>& verdict_css() {
   static const std::map<CheckOutcome::Verdict, const char*> css = {
       {CheckOutcome::Verdict::pass, "pass"},
@@ -106,7 +100,7 @@ std::string checks_table(const SceneReport& r, CheckKind kind) {
                                            c.verdict_text(), escape(open));
     rows += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>{}<td>{}</td></tr>\n", c.solver,
-        c.check.metric, levels, bound_text(c.check), escape(c.detail), result,
+        c.check.metric, levels, escape(bound_text(c.check)), escape(c.detail), result,
         escape(c.check.about));
   }
   if (rows.empty()) return "";
@@ -152,7 +146,7 @@ std::string cross_matrices(const SceneReport& r) {
                                       ? fmt::format("{:.3g}", c.value)
                                       : std::string(c.in_plan ? "missing" : "not run");
         out += fmt::format("<td class={}>{} ({})</td>", verdict_css().at(c.verdict()), value,
-                           bound_text(c.check));
+                           escape(bound_text(c.check)));
       }
       out += "</tr>\n";
     }
