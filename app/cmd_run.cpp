@@ -54,14 +54,14 @@ int execute(const RunArgs& a) {
   options.write_fields = !a.no_fields;
   if (a.stop_after >= 0) options.stop_after_steps = a.stop_after;
   options.run_metrics = run_metrics;
-  std::unique_ptr<SampleRecorder> samples;
+  std::unique_ptr<CrossSamples> samples;
   if (a.sample_grid > 0) {
-    samples = std::make_unique<SampleRecorder>(scene, a.sample_grid);
+    samples = std::make_unique<CrossSamples>(scene, a.sample_grid);
     options.on_output = [&](const Solver& s, double t) { samples->record(s, t); };
   }
   install_signal_handlers();
   const RunResult result = run(scene, *solver, options);
-  if (samples) samples->write(result.dir / "samples.csv");
+  if (samples) samples->write(result.dir);
   if (a.spectrum > 0 && result.summary.status == "ok") {
     const ParsevalCheck parseval =
         write_spectrum(result.dir / "spectrum.csv", energy_spectrum(scene, *solver, a.spectrum),
@@ -101,7 +101,8 @@ Command add_run(CLI::App& app) {
                   "stop after this many steps as if interrupted (writes a checkpoint)");
   run->add_option(
          "--sample-grid", args->sample_grid,
-         "write samples.csv: the velocity on an N x N grid of the box at every output time")
+         "write samples.csv: the velocity on an N x N grid of the box at every output time "
+         "(and wake.csv behind a measured body)")
       ->check(CLI::Range(1, 4096));
   run->add_option(
          "--spectrum", args->spectrum,

@@ -36,6 +36,14 @@ const std::vector<std::string>& metric_names() {
       "drag_coefficient_change", "drag_coefficient_surface_max", "lift_coefficient_surface_max",
       // eulerian bodies: the low ends of the drag and lift swings of a shedding wake
       "drag_coefficient_min", "lift_coefficient_min",
+      // bodies in a steady scene: the drag's standard deviation over the last quarter of the run
+      // over its mean (core/force_series.h)
+      "drag_coefficient_noise",
+      // sph open boundaries: particles in and out, the fluid's count and its exact balance, how
+      // well the particle volumes fill the fluid's space, and the seconds spent on buffers and
+      // on the bodies' forces (sph/open_boundaries.h, sph/body_forces.h)
+      "particles_inflow", "particles_outflow", "particles_backflow", "fluid_particles",
+      "particle_count_imbalance", "fluid_volume_ratio", "buffer_seconds", "force_seconds",
       // a solver's own estimator of a shared quantity (the shared one is computed in
       // validation/run_metrics.cpp): the Eulerian face-volume and the label solver's mass-weighted
       // L2 velocity error, the label solver's Fourier-mode fit of the surface's phase speed, and
@@ -44,7 +52,7 @@ const std::vector<std::string>& metric_names() {
       "kinetic_energy_decay_rate_native",
       // cross checks: two solvers' velocity sampled on one grid, the largest relative L2
       // difference over the output times they share
-      "velocity_difference_l2",
+      "velocity_difference_l2", "wake_velocity_difference_l2",
       // the cavity at Re 1000: centre-line extrema and their largest deviation from Botella &
       // Peyret (1998)
       "centreline_u_min", "centreline_v_max", "centreline_v_min", "botella_max_deviation"};

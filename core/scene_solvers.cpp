@@ -169,9 +169,9 @@ std::vector<Check> checks(const YamlNode& node, const SolverSchemas& schemas) {
       }
     } else if (c.kind == CheckKind::cross) {
       item.require("kind").fail("a cross check names the solver it compares with ('against')");
-    } else if (c.metric == "velocity_difference_l2") {
+    } else if (c.metric == "velocity_difference_l2" || c.metric == "wake_velocity_difference_l2") {
       item.require("metric").fail(
-          "velocity_difference_l2 compares two solvers: the check needs 'against'");
+          fmt::format("{} compares two solvers: the check needs 'against'", c.metric));
     }
     if (const auto l = item.get("against_level")) {
       if (c.against.empty()) l->fail("'against_level' goes with 'against'");

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/checkpoint.h"
+#include "core/force_series.h"
 #include "core/scene.h"
 #include "eulerian/layout.h"
 
@@ -29,12 +30,7 @@ namespace parallax::eulerian {
 // reference from 16 cells per diameter on), while the surface integral depends on the wall
 // gradients, which a sharp immersed boundary gives at first order (their difference falls with
 // the spacing: 6.5%, 3.2%, 0.6% at 16, 32, 64 cells per diameter).
-struct ForceRecord {
-  double t = 0.0;
-  double drag = 0.0, lift = 0.0;                  // momentum balance, coefficients
-  double drag_surface = 0.0, lift_surface = 0.0;  // surface integral, coefficients
-  double pressure_difference = 0.0;               // p(front) - p(back) on the body, in Pa
-};
+using parallax::ForceRecord;  // core/force_series.h: drag, lift: the momentum balance
 
 class BodyForces {
  public:

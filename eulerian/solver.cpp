@@ -7,7 +7,7 @@
 #include "core/analytic/gerstner.h"
 #include "core/checkpoint.h"
 #include "core/errors.h"
-#include "core/nan_max.h"
+#include "core/force_series.h"
 #include "core/output.h"
 #include "core/scales.h"
 #include "eulerian/diagnostics.h"
@@ -242,12 +242,7 @@ class EulerianSolver : public Solver {
     for (std::size_t b = 0; b < forces_.size(); ++b) {
       const std::string prefix = "eulerian/forces_" + forces_[b].body().name;
       forces_[b].save(c, prefix);
-      std::vector<double> flat;
-      for (const ForceRecord& r : series_[b]) {
-        flat.insert(flat.end(),
-                    {r.t, r.drag, r.lift, r.drag_surface, r.lift_surface, r.pressure_difference});
-      }
-      c.write(prefix + "/series", std::span<const double>(flat));
+      c.write(prefix + "/series", std::span<const double>(flatten(series_[b])));
     }
   }
 
@@ -256,12 +251,7 @@ class EulerianSolver : public Solver {
     for (std::size_t b = 0; b < forces_.size(); ++b) {
       const std::string prefix = "eulerian/forces_" + forces_[b].body().name;
       forces_[b].load(c, prefix);
-      const std::vector<double> flat = c.array(prefix + "/series");
-      series_[b].clear();
-      for (std::size_t k = 0; k + 5 < flat.size(); k += 6) {
-        series_[b].push_back(
-            {flat[k], flat[k + 1], flat[k + 2], flat[k + 3], flat[k + 4], flat[k + 5]});
-      }
+      series_[b] = unflatten(c.array(prefix + "/series"));
     }
     for (BodyForces& f : forces_) {
       f.refresh(stepper_->velocity(), stepper_->pressure(), stepper_->pressure_increment());
@@ -318,83 +308,13 @@ class EulerianSolver : public Solver {
     for (std::size_t b = 0; b < forces_.size(); ++b) series_[b].push_back(measure_body(b));
   }
 
-  // The first measured body's coefficients: final values, maxima over t >= statistics_from,
-  // the Strouhal number of its lift, the recirculation length of a steady wake.
+  // The first measured body's coefficients (core/force_series.h), and the recirculation length
+  // of a steady wake.
   void add_force_metrics(Metrics& m) const {
-    const std::vector<ForceRecord>& s = series_.front();
-    const ForceRecord& last = s.back();
-    m["drag_coefficient"] = last.drag;
-    m["lift_coefficient"] = last.lift;
-    m["drag_coefficient_surface"] = last.drag_surface;
-    m["lift_coefficient_surface"] = last.lift_surface;
-    m["force_balance_difference"] = std::abs(last.drag_surface - last.drag) / std::abs(last.drag);
-    m["pressure_difference"] = last.pressure_difference;
-    // How steady: the largest change of the drag over the last tenth of the run.
-    double change = 0.0;
-    for (const ForceRecord& r : s) {
-      if (r.t >= 0.9 * last.t) change = std::max(change, std::abs(r.drag - last.drag));
-    }
-    m["drag_coefficient_change"] = change / std::abs(last.drag);
-    const double from = scene_->monitor.statistics_from;
-    bool modulated = false;
-    for (const Boundary& b : scene_->domain.sides) modulated |= b.sine_half_period > 0.0;
-    // A steady wake: the lift varies by less than 1e-3 over the last quarter of the run.
-    double lo = INFINITY, hi = -INFINITY;
-    for (const ForceRecord& r : s) {
-      if (r.t >= 0.75 * last.t) lo = std::min(lo, r.lift), hi = std::max(hi, r.lift);
-    }
-    const bool steady = hi - lo < 1e-3;
-    if (from > 0.0 || modulated) {
-      const double dmax = max_of(s, from, &ForceRecord::drag);
-      if (std::isfinite(dmax)) {
-        m["drag_coefficient_max"] = dmax;
-        m["lift_coefficient_max"] = max_of(s, from, &ForceRecord::lift);
-        // The low ends of the swings: with the maxima they give the swing's midpoint and
-        // amplitude, which the high-precision 2D-2 reference also lists.
-        m["drag_coefficient_min"] = -max_of(s, from, &ForceRecord::drag, -1.0);
-        m["lift_coefficient_min"] = -max_of(s, from, &ForceRecord::lift, -1.0);
-        m["drag_coefficient_surface_max"] = max_of(s, from, &ForceRecord::drag_surface);
-        m["lift_coefficient_surface_max"] = max_of(s, from, &ForceRecord::lift_surface);
-      }
-      const double strouhal = strouhal_number(s, from);
-      if (!modulated && !steady && std::isfinite(strouhal)) m["strouhal_number"] = strouhal;
-    }
-    if (steady) {
+    if (parallax::add_force_metrics(*scene_, series_.front(), m)) {
       const double l = forces_.front().recirculation_length();
       if (std::isfinite(l)) m["recirculation_length"] = l;
     }
-  }
-
-  // The largest of sign * field over t >= from (sign -1: minus the smallest).
-  static double max_of(const std::vector<ForceRecord>& s, double from, double ForceRecord::*field,
-                       double sign = 1.0) {
-    double v = -INFINITY;
-    for (const ForceRecord& r : s) {
-      if (r.t >= from) v = max_or_nan(v, sign * (r.*field));
-    }
-    return v;
-  }
-
-  // f L / U from the upward crossings of the lift through its mean over t >= from; NaN with
-  // fewer than three crossings (a steady wake).
-  double strouhal_number(const std::vector<ForceRecord>& s, double from) const {
-    double mean = 0.0;
-    long n = 0;
-    for (const ForceRecord& r : s) {
-      if (r.t >= from) mean += r.lift, ++n;
-    }
-    if (n < 3) return NAN;
-    mean /= n;
-    std::vector<double> crossings;
-    for (std::size_t k = 1; k < s.size(); ++k) {
-      if (s[k - 1].t < from) continue;
-      const double a = s[k - 1].lift - mean, b = s[k].lift - mean;
-      if (a < 0.0 && b >= 0.0)
-        crossings.push_back(s[k - 1].t + (s[k].t - s[k - 1].t) * a / (a - b));
-    }
-    if (crossings.size() < 3) return NAN;
-    const double f = (crossings.size() - 1) / (crossings.back() - crossings.front());
-    return f * coefficient_length(*scene_) / coefficient_velocity(*scene_);
   }
 
   const Scene* scene_ = nullptr;

@@ -9,7 +9,10 @@
 // pairwise difference rho_H,b - rho_H,a being Fourtakas' rho^H_ba. With grad_a W_ab = G r_ab the
 // diffusion term is -2 delta h c0 (rho^_b - rho^_a) G V_b: psi . grad W = 2 (rho^_b - rho^_a) G r^2
 // / r^2 is finite at r = 0 with G, so the regularisation eta^2 is not needed. Walls enter through
-// their prescribed velocity (no penetration) and take no part in the diffusion.
+// their prescribed velocity (no penetration) and take no part in the diffusion. With
+// `Concentration` the same pass also sums shifting's grad C and div r (sph/shifting_sums.h) at
+// these positions, with V = m / rho of this stage: one sweep fewer per step when the step's last
+// sweep and the shift see the same positions (the two-stage Verlet).
 #include "sph/particles.h"
 #include "sph/sweep.h"
 
@@ -26,16 +29,18 @@ struct DeltaSph {
   }
 };
 
-template <class K, class Diffusion>
+template <class K, class Diffusion, bool Concentration = false>
 class ContinuitySweep {
  public:
   static constexpr int D = K::dim;
-  // Neighbour columns: mass, rho - rho_H, volume, then velocity (D); walls: mass, wall velocity.
+  // Neighbour columns: mass, rho - rho_H, volume, then velocity (D); walls: mass, wall velocity,
+  // and with Concentration the wall volume.
   enum : int { M, RHO, VOL, U };
-  enum : int { MW, UW };
-  static constexpr int fluid_columns = U + D, wall_columns = UW + D;
+  enum : int { MW, UW, VOLW = UW + D };
+  static constexpr int fluid_columns = U + D, wall_columns = UW + D + (Concentration ? 1 : 0);
   struct Acc {
     double d;
+    double grad_c[Concentration ? D : 1], div_r;
   };
 
   ContinuitySweep(const K& kernel, const Diffusion& diffusion, FluidParticles& fluid,
@@ -45,6 +50,11 @@ class ContinuitySweep {
     walls_ = {walls.mass.data()};
     for (int d = 0; d < D; ++d)
       fluid_[U + d] = fluid.u[d].data(), walls_[UW + d] = walls.u_wall[d].data();
+    if constexpr (Concentration) {
+      walls_[VOLW] = walls.volume.data();
+      for (int d = 0; d < D; ++d) grad_c_[d] = fluid.grad_c[d].data();
+      div_r_ = fluid.div_r.data();
+    }
   }
 
   Columns<fluid_columns> fluid_data() const { return fluid_; }
@@ -57,6 +67,7 @@ class ContinuitySweep {
     for (int d = 0; d < D; ++d) ur += (fluid_[U + d][a] - nb[U + d][b]) * dr[d];
     acc.d += nb[M][b] * g * ur;
     diffusion_.add(acc.d, g, r2, fluid_[RHO][a], nb[RHO][b], nb[VOL][b]);
+    if constexpr (Concentration) add_concentration(acc, g * nb[VOL][b], dr, r2);
   }
 
   void wall(Acc& acc, int a, int w, const double* dr, double r2, const double* const* nb) const {
@@ -64,14 +75,28 @@ class ContinuitySweep {
     double ur = 0.0;
     for (int d = 0; d < D; ++d) ur += (fluid_[U + d][a] - nb[UW + d][w]) * dr[d];
     acc.d += nb[MW][w] * g * ur;
+    if constexpr (Concentration) add_concentration(acc, g * nb[VOLW][w], dr, r2);
   }
 
-  void update(int a, const Acc& acc) const { drho_[a] = acc.d; }
+  void update(int a, const Acc& acc) const {
+    drho_[a] = acc.d;
+    if constexpr (Concentration) {
+      for (int d = 0; d < D; ++d) grad_c_[d][a] = acc.grad_c[d];
+      div_r_[a] = acc.div_r;
+    }
+  }
 
  private:
+  // As ConcentrationSweep: grad C += V_b G r_ab, div r -= V_b G r_ab^2.
+  static void add_concentration(Acc& acc, double gv, const double* dr, double r2) {
+    for (int d = 0; d < D; ++d) acc.grad_c[d] += gv * dr[d];
+    acc.div_r -= gv * r2;
+  }
   K kernel_;
   Diffusion diffusion_;
   double* drho_;
+  double* grad_c_[D] = {};
+  double* div_r_ = nullptr;
   Columns<fluid_columns> fluid_{};
   Columns<wall_columns> walls_{};
 };

@@ -66,18 +66,37 @@ class KernelInteractions final : public Interactions {
     double pairs = 0.0;
     std::visit(
         [&](const auto& v) {
-          MomentumSweep<K, std::decay_t<decltype(v)>> body(kernel_, v, s.fluid, s.walls, accel_);
-          pairs = run(s, body);
+          using V = std::decay_t<decltype(v)>;
+          const double p_ref = s.settings.outflow_pressure;
+          if (s.fluid.measure_body && s.settings.tensile_control) {
+            MomentumSweep<K, V, true, true> body(kernel_, v, s.fluid, s.walls, accel_, p_ref);
+            pairs = run(s, body);
+          } else if (s.fluid.measure_body) {
+            MomentumSweep<K, V, true> body(kernel_, v, s.fluid, s.walls, accel_, p_ref);
+            pairs = run(s, body);
+          } else if (s.settings.tensile_control) {
+            MomentumSweep<K, V, false, true> body(kernel_, v, s.fluid, s.walls, accel_);
+            pairs = run(s, body);
+          } else {
+            MomentumSweep<K, V> body(kernel_, v, s.fluid, s.walls, accel_);
+            pairs = run(s, body);
+          }
         },
         viscosity_);
     return pairs;
   }
 
-  void continuity(System& s) const override {
+  void continuity(System& s, bool concentration) const override {
     std::visit(
         [&](const auto& model) {
-          ContinuitySweep<K, std::decay_t<decltype(model)>> body(kernel_, model, s.fluid, s.walls);
-          run(s, body);
+          using M = std::decay_t<decltype(model)>;
+          if (concentration) {
+            ContinuitySweep<K, M, true> body(kernel_, model, s.fluid, s.walls);
+            run(s, body);
+          } else {
+            ContinuitySweep<K, M> body(kernel_, model, s.fluid, s.walls);
+            run(s, body);
+          }
         },
         diffusion_);
   }
@@ -101,6 +120,28 @@ class KernelInteractions final : public Interactions {
       if (!(acc.wf > 0.0)) continue;
       out[i] = Vec::Zero();
       for (int d = 0; d < D; ++d) out[i][d] = acc.u[d] / acc.w;
+    }
+  }
+
+  void fluid_state_at(const System& s, std::span<const Vec> points,
+                      std::span<PointState> out) const override {
+    const auto zone = s.fluid.extra.find("zone");
+    const FluidState<K> body(kernel_, s.fluid,
+                             zone == s.fluid.extra.end() ? nullptr : zone->second.data());
+    const Sources fluid = s.fluid_sources();
+    const long n = static_cast<long>(points.size());
+#pragma omp parallel for schedule(dynamic, 16) if (n >= 64)
+    for (long i = 0; i < n; ++i) {
+      double x[3] = {points[i][0], points[i][1], points[i][2]};
+      PointState& o = out[i];
+      o = PointState{0.0, NAN, Vec::Constant(NAN)};
+      if (!into_region(s, x)) continue;
+      const auto acc = gather_at<D>(s.grid, x, fluid, nullptr, body);
+      if (!(acc.w > 0.0)) continue;
+      o.weight = acc.w;
+      o.p = acc.p / acc.w;
+      o.u = Vec::Zero();
+      for (int d = 0; d < D; ++d) o.u[d] = acc.u[d] / acc.w;
     }
   }
 

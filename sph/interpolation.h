@@ -47,6 +47,40 @@ class ShepardVelocity {
   Columns<wall_columns> walls_;
 };
 
+// The fluid's own pressure and velocity at a point, Shepard-normalised over fluid particles only
+// (no wall dummies, no open-boundary buffer particles: `zone`, when given, is 0 for the fluid):
+//   f(x) = sum_b V_b f_b W(x - x_b) / sum_b V_b W(x - x_b).
+// Used where a state is extrapolated from the fluid: buffer particles' mirror points, the body's
+// surface stresses.
+template <class K>
+class FluidState {
+ public:
+  static constexpr int D = K::dim;
+  enum : int { VOL, P, U };
+  static constexpr int fluid_columns = U + D;
+  struct Acc {
+    double w, p, u[D];
+  };
+  FluidState(const K& kernel, const FluidParticles& fluid, const double* zone)
+      : kernel_(kernel), fluid_{fluid.volume.data(), fluid.p.data()}, zone_(zone) {
+    for (int d = 0; d < D; ++d) fluid_[U + d] = fluid.u[d].data();
+  }
+  Columns<fluid_columns> fluid_data() const { return fluid_; }
+  Acc initialize(int) const { return Acc{}; }
+  void fluid(Acc& acc, int, int b, const double*, double r2, const double* const* nb) const {
+    if (zone_ && zone_[b] != 0.0) return;
+    const double vw = nb[VOL][b] * kernel_.w(r2);
+    acc.w += vw;
+    acc.p += vw * nb[P][b];
+    for (int d = 0; d < D; ++d) acc.u[d] += vw * nb[U + d][b];
+  }
+
+ private:
+  K kernel_;
+  Columns<fluid_columns> fluid_;
+  const double* zone_;
+};
+
 template <class K>
 class FluidFraction {
  public:

@@ -29,6 +29,11 @@ void resize_axes(Axes& a, long n) {
   for (auto& c : a) c.assign(n, 0.0);
 }
 
+// Work arrays keep their entries (each sweep recomputes them); new ones are zero.
+void grow_axes(Axes& a, long n) {
+  for (auto& c : a) c.resize(n, 0.0);
+}
+
 }  // namespace
 
 void FluidParticles::resize(long n) {
@@ -38,9 +43,10 @@ void FluidParticles::resize(long n) {
 
 void FluidParticles::resize_work() {
   const long n = size();
-  resize_axes(grad_c, n);
+  grow_axes(grad_c, n);
+  if (measure_body) grow_axes(body_force, n);
   for (Column* c : {&p, &p_over_rho2, &inv_rho, &volume, &rho_dynamic, &div_r}) {
-    c->assign(n, 0.0);
+    c->resize(n, 0.0);
   }
 }
 
@@ -74,7 +80,7 @@ void FluidParticles::remove(const std::vector<char>& drop) {
 
 void WallParticles::resize(long n) {
   for (Axes* a : {&x, &u_wall, &u_viscous, &accel}) resize_axes(*a, n);
-  for (Column* c : {&viscous_weight, &p, &rho, &p_over_rho2, &inv_rho, &mass, &volume})
+  for (Column* c : {&viscous_weight, &on_body, &p, &rho, &p_over_rho2, &inv_rho, &mass, &volume})
     c->assign(n, 0.0);
 }
 
@@ -83,7 +89,7 @@ void WallParticles::permute(const std::vector<int>& order) {
   for (Axes* a : {&x, &u_wall, &u_viscous, &accel}) {
     for (auto& c : *a) permute_column(c, order, scratch);
   }
-  for (Column* c : {&viscous_weight, &p, &rho, &p_over_rho2, &inv_rho, &mass, &volume}) {
+  for (Column* c : {&viscous_weight, &on_body, &p, &rho, &p_over_rho2, &inv_rho, &mass, &volume}) {
     permute_column(*c, order, scratch);
   }
   std::vector<int> where(order.size());

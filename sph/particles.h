@@ -32,6 +32,10 @@ struct FluidParticles {
   Column p, p_over_rho2, inv_rho, volume, rho_dynamic;
   Axes grad_c;   // shifting: grad C = sum V_b grad W_ab
   Column div_r;  // free-surface indicator div r = -sum V_b r_ab . grad W_ab
+  // The part of F due to the measured body's boundary particles (sized only when a body's force
+  // is measured, sph/body_forces.h).
+  Axes body_force;
+  bool measure_body = false;
 
   long size() const { return static_cast<long>(rho.size()); }
   void resize(long n);
@@ -51,6 +55,7 @@ struct WallParticles {
   Axes u_viscous;         // velocity seen by viscous terms
   Axes accel;             // wall acceleration a_w (Adami's extrapolation)
   Column viscous_weight;  // 1 no-slip, 0 free slip
+  Column on_body;         // 1 on the body whose force is measured, else 0
   Column p, rho, p_over_rho2, inv_rho, mass, volume;
   std::vector<int> exact;  // indices of dummies that carry the exact solution (`exact` sides)
 

@@ -87,6 +87,22 @@ OptionSchema sph_option_schema() {
        std::string("lattice"),
        "initial particles: lattice, or relaxed (perturbed and packed; no free surface)",
        {"lattice", "relaxed"}},
+      {"background_pressure",
+       K::number,
+       0.0,
+       "outflow buffers' reference pressure over rho0 U^2 (U the inflow's peak): the level the "
+       "pressure settles to; a positive level keeps negative pressures (and clumping) away, but "
+       "its discrete sum over disordered neighbours pushes particles (tensile_control instead)",
+       {},
+       0.0,
+       1000.0},
+      {"pressure_gradient",
+       K::choice,
+       std::string("conservative"),
+       "conservative: sum m_b (p_a/rho_a^2 + p_b/rho_b^2) grad W; tensile_control: the difference "
+       "form (p_b - p_a)/(rho_a rho_b) where p_a < 0 (Sun et al. 2018), against clumping at "
+       "negative pressure",
+       {"conservative", "tensile_control"}},
       {"cell_skin",
        K::number,
        0.05,
@@ -145,6 +161,14 @@ Settings resolve_settings(const Scene& scene, const Resolution& level) {
   s.shifting = o.text("regularity") == "shifting" && o.number("shifting_coefficient") > 0.0;
   s.shifting_coefficient = o.number("shifting_coefficient");
   s.skin = o.number("cell_skin");
+  if (scene.domain.has(BoundaryKind::outflow)) {
+    double u = 0.0;
+    for (const Boundary& b : scene.domain.sides) {
+      if (b.kind == BoundaryKind::inflow) u = std::max(u, std::abs(b.inflow_velocity));
+    }
+    s.outflow_pressure = o.number("background_pressure") * s.rho0 * u * u;
+  }
+  s.tensile_control = o.text("pressure_gradient") == "tensile_control";
   s.relaxed_arrangement = o.text("arrangement") == "relaxed";
   if (s.relaxed_arrangement &&
       (scene.domain.has(BoundaryKind::free_surface) || scene.initial_as<GerstnerState>())) {
@@ -152,6 +176,25 @@ Settings resolve_settings(const Scene& scene, const Resolution& level) {
         fmt::format("{}: solvers.sph.arrangement = relaxed needs a scene without a "
                     "free surface (it would spread the surface); use lattice",
                     scene.file));
+  }
+  // Weak compressibility holds while the flow is slow against c0 (|rho/rho0 - 1| ~ Ma^2).
+  double inflow = 0.0;
+  for (int side = 0; side < 2 * scene.domain.dim; ++side) {
+    const Boundary& b = scene.domain.sides[side];
+    if (b.kind == BoundaryKind::inflow) inflow = std::max(inflow, std::abs(b.inflow_velocity));
+  }
+  if (inflow > s.c0 / 3.0) {
+    throw InputError(fmt::format(
+        "{}: the inflow's peak speed {:g} m/s is above c0/3 = {:.4g} m/s (c0 = {:.4g} m/s): at "
+        "a Mach number above 1/3 the weakly compressible model no longer holds the density "
+        "near rho0; raise solvers.sph.sound_speed_factor or fluid.sound_speed",
+        scene.file, inflow, s.c0 / 3.0, s.c0));
+  }
+  if (inflow > s.c0 / 10.0) {
+    s.warnings.push_back(fmt::format(
+        "the inflow's peak speed {:g} m/s is above c0/10 = {:.4g} m/s: density errors of "
+        "order Ma^2 = {:.2g}",
+        inflow, s.c0 / 10.0, inflow * inflow / (s.c0 * s.c0)));
   }
   s.cfl = level.cfl.value_or(scene.time.cfl);
   if (scene.gravity) s.acceleration += *scene.gravity;

@@ -37,6 +37,8 @@ struct Settings {
   double skin = 0.05;                // neighbour-cell margin, fraction of the kernel support
   double cfl = 0.5;                  // acoustic Courant number: dt <= cfl h / (c + |u|)
   Vec acceleration = Vec::Zero();    // gravity plus body force
+  double outflow_pressure = 0.0;     // the outflow buffers' reference pressure (Pa)
+  bool tensile_control = false;      // difference pressure form where p < 0 (sph/momentum.h)
   std::vector<std::string> warnings;
 
   double support() const { return 2.0 * h; }

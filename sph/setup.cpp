@@ -7,6 +7,7 @@
 #include "core/analytic/gerstner.h"
 #include "core/analytic/taylor_green.h"
 #include "core/errors.h"
+#include "sph/open_boundaries.h"
 #include "sph/walls.h"
 
 namespace parallax::sph {
@@ -65,8 +66,36 @@ std::vector<Seed> gerstner_seeds(const Scene& scene, const Settings& s) {
   return out;
 }
 
+// A channel's inflow continued through the box: the velocity of the first inflow side's profile
+// at t = 0 at x (zero without an inflow side, or when the inflow starts from zero).
+Vec inflow_start(const Scene& scene, const Vec& x) {
+  const Domain& d = scene.domain;
+  for (int side = 0; side < 2 * d.dim; ++side) {
+    if (d.sides[side].kind != BoundaryKind::inflow) continue;
+    const int axis = side / 2;
+    Vec u = inflow_profile(scene, side, x, 0.0);
+    const double speed = u[axis];
+    // Around a body (2D circles): the potential flow past it in a stream of this local speed
+    // (the doublet U R^2 / r^2), which an incompressible start reaches at t = 0+; the bare profile
+    // would run into the body's front and away from its back, opening a void there.
+    if (d.dim == 2) {
+      for (const Body& body : scene.bodies) {
+        const Vec r = x - body.center;
+        const double r2 = r.squaredNorm(), a2 = body.radius * body.radius;
+        if (r2 < a2) continue;
+        const int t = 1 - axis;  // the transverse axis
+        const double q = a2 / (r2 * r2);
+        u[axis] -= speed * q * (r[axis] * r[axis] - r[t] * r[t]);
+        u[t] -= speed * q * 2.0 * r[axis] * r[t];
+      }
+    }
+    return u;
+  }
+  return Vec::Zero();
+}
+
 // The initial velocity and pressure at a seed's position.
-void fields_at(const Scene& scene, Seed& seed) {
+void fields_at(const Scene& scene, const Settings& s, Seed& seed) {
   const Domain& d = scene.domain;
   const double rho0 = scene.fluid.density, g = scene.gravity ? scene.gravity->norm() : 0.0;
   seed.u = Vec::Zero();
@@ -80,6 +109,13 @@ void fields_at(const Scene& scene, Seed& seed) {
   } else {
     seed.p = rho0 * g * (d.hi[1] - seed.x[1]);
   }
+  // Flow through open sides starts as an incompressible solver's does at t = 0+: the inflow's
+  // flux through the whole channel at the outflow's reference pressure (from rest, the
+  // impulsive inflow would send a pressure wave rho0 c0 U down the channel instead).
+  if (d.has(BoundaryKind::inflow) || d.has(BoundaryKind::outflow)) {
+    seed.u = inflow_start(scene, seed.x);
+    seed.p += s.outflow_pressure;
+  }
 }
 
 std::vector<Seed> seeds(const Scene& scene, const Settings& s) {
@@ -89,7 +125,14 @@ std::vector<Seed> seeds(const Scene& scene, const Settings& s) {
   if (const auto* c = scene.initial_as<ColumnState>()) lo = c->lo, hi = c->hi;
   if (const auto* h = scene.initial_as<HydrostaticState>()) hi[1] = d.lo[1] + h->depth;
   auto out = lattice(scene, s, lo, hi);
-  for (auto& seed : out) fields_at(scene, seed);
+  // No fluid inside a body: its boundary particles fill it (sph/walls.h build_bodies).
+  std::erase_if(out, [&](const Seed& seed) {
+    for (const Body& b : scene.bodies) {
+      if ((seed.x - b.center).norm() < b.radius) return true;
+    }
+    return false;
+  });
+  for (auto& seed : out) fields_at(scene, s, seed);
   return out;
 }
 
@@ -113,7 +156,9 @@ ParticleRegion particle_region(const Scene& scene, const Settings& s) {
     for (int upper = 0; upper < 2; ++upper) {
       const Boundary& b = d.sides[2 * a + upper];
       const bool solid = b.kind == BoundaryKind::wall || b.kind == BoundaryKind::exact;
-      const double margin = solid ? wall : 0.5 * d.length(a);
+      // An open (inflow, outflow) side: its buffer and a spacing (sph/open_boundaries.h).
+      const bool open = b.kind == BoundaryKind::inflow || b.kind == BoundaryKind::outflow;
+      const double margin = solid ? wall : open ? (buffer_layers(s) + 1) * s.dx : 0.5 * d.length(a);
       // Gravity brings a particle beyond this open side back (outward normal against g).
       const bool returns = !solid && (upper ? s.acceleration[a] < 0.0 : s.acceleration[a] > 0.0);
       if (upper) {
@@ -164,7 +209,7 @@ void reassign_fields(const Scene& scene, System& s) {
   for (long i = 0; i < f.size(); ++i) {
     Seed seed;
     seed.x = Vec(f.x[0][i], f.x[1][i], f.x[2][i]);
-    fields_at(scene, seed);
+    fields_at(scene, s.settings, seed);
     set_particle(s, i, seed);
   }
 }

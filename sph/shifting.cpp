@@ -10,10 +10,13 @@ double free_surface_threshold(int dim) {
   return dim == 3 ? 2.75 : 1.5;
 }
 
-void Shifting::apply(System& s, const Interactions& interactions, double dt) const {
+void Shifting::apply(System& s, const Interactions& interactions, double dt,
+                     bool sums_ready) const {
   double t0 = omp_get_wtime();
-  s.equation_of_state();  // V = m / rho at the current density
-  interactions.concentration(s);
+  if (!sums_ready) {
+    s.equation_of_state();  // V = m / rho at the current density
+    interactions.concentration(s);
+  }
   const double t1 = omp_get_wtime();
   s.profile.interactions += t1 - t0;
   FluidParticles& f = s.fluid;
@@ -28,8 +31,12 @@ void Shifting::apply(System& s, const Interactions& interactions, double dt) con
   }
   const double k = -coefficient_ * s.settings.h * std::sqrt(speed2) * dt;
   const double surface = free_surface_threshold(dim);
+  // Open-boundary buffer particles (zone > 0) keep their lattice (sph/open_boundaries.h).
+  const auto zone_column = f.extra.find("zone");
+  const double* zone = zone_column == f.extra.end() ? nullptr : zone_column->second.data();
 #pragma omp parallel for schedule(static) if (n >= parallel_from)
   for (long i = 0; i < n; ++i) {
+    if (zone && zone[i] != 0.0) continue;
     double gc2 = 0.0, dr[3] = {0.0, 0.0, 0.0};
     for (int a = 0; a < dim; ++a) gc2 += f.grad_c[a][i] * f.grad_c[a][i];
     for (int a = 0; a < dim; ++a) dr[a] = k * f.grad_c[a][i];

@@ -19,7 +19,9 @@ double free_surface_threshold(int dim);
 class Shifting {
  public:
   explicit Shifting(double coefficient) : coefficient_(coefficient) {}
-  void apply(System& s, const Interactions& interactions, double dt) const;
+  // `sums_ready`: grad C and div r are those of the current positions already (summed with the
+  // step's last continuity sweep); otherwise they are summed here.
+  void apply(System& s, const Interactions& interactions, double dt, bool sums_ready) const;
 
  private:
   double coefficient_;

@@ -1,6 +1,7 @@
 #include "sph/solver.h"
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "core/checkpoint.h"
 #include "core/errors.h"
@@ -34,12 +35,16 @@ OptionSchema SphSolver::options() const {
 }
 
 Support SphSolver::supports(const Scene& scene) const {
-  if (!scene.bodies.empty()) return Support::no("immersed bodies are not built in the SPH solver");
+  if (!scene.bodies.empty() && scene.domain.dim != 2) {
+    return Support::no("SPH builds bodies (circles) in 2D only");
+  }
   for (int s = 0; s < 2 * scene.domain.dim; ++s) {
-    const BoundaryKind k = scene.domain.sides[s].kind;
-    if (k == BoundaryKind::inflow || k == BoundaryKind::outflow) {
-      return Support::no(fmt::format("the {} side is an {}: SPH has no open boundaries yet",
-                                     side_name(static_cast<Side>(s)), boundary_kind_name(k)));
+    const Boundary& b = scene.domain.sides[s];
+    if (b.kind == BoundaryKind::inflow && b.profile == InflowProfile::exact) {
+      return Support::no(
+          fmt::format("the {} side's inflow carries an exact solution: SPH's "
+                      "inflow buffers take uniform or parabolic profiles",
+                      side_name(static_cast<Side>(s))));
     }
   }
   if (scene.initial_as<GerstnerState>() && scene.domain.dim != 2) {
@@ -76,14 +81,44 @@ void SphSolver::start(const Scene& scene, const Resolution& level) {
   }
   system_ = make_system(settings, particle_region(scene, settings));
   build_walls(scene, settings, system_->walls);
+  build_bodies(scene, settings, system_->walls);
   system_->sort_walls();
   place_fluid(scene, *system_);
+  open_.reset();
+  body_forces_.reset();
+  force_series_.clear();
+  system_->drift_hooks.clear();
+  if (scene.domain.has(BoundaryKind::inflow) || scene.domain.has(BoundaryKind::outflow)) {
+    open_ = std::make_unique<OpenBoundaries>(scene, settings);
+    open_->place(*system_);
+    system_->drift_hooks.push_back([open = open_.get()](System& s) {
+      const double t0 = omp_get_wtime();
+      const bool changed = open->exchange(s);
+      s.profile.buffers += omp_get_wtime() - t0;
+      return changed;
+    });
+  }
+  if (!scene.bodies.empty()) {
+    system_->drift_hooks.push_back([&scene](System& s) {
+      const double t0 = omp_get_wtime();
+      check_no_crossing(scene, s);
+      s.profile.forces += omp_get_wtime() - t0;
+      return false;
+    });
+  }
+  for (const Body& b : scene.bodies) {
+    if (!scene.monitor.forces.empty() && b.name == scene.monitor.forces.front()) {
+      body_forces_ = std::make_unique<BodyForces>(scene, settings, b);
+    }
+  }
+  system_->fluid.measure_body = body_forces_ != nullptr;
+  system_->fluid.resize_work();
   wave_.reset();
   if (scene.initial_as<GerstnerState>()) {
     wave_ = std::make_unique<WaveRecord>(scene, system_->fluid);
   }
   system_->sort_fluid();
-  dynamics_ = std::make_unique<Dynamics>(scene, settings);
+  dynamics_ = std::make_unique<Dynamics>(scene, settings, open_.get());
   if (settings.relaxed_arrangement) {
     relax_arrangement(*system_, dynamics_->interactions());
     reassign_fields(scene, *system_);
@@ -93,6 +128,18 @@ void SphSolver::start(const Scene& scene, const Resolution& level) {
   initial_rates(*system_, *dynamics_);
   system_->profile = Profile{};
   advance_seconds_ = 0.0;
+  measure_forces();
+}
+
+void SphSolver::measure_forces() {
+  if (!body_forces_) return;
+  const double t0 = omp_get_wtime();
+  system_->equation_of_state();
+  force_series_.push_back(body_forces_->measure(*system_, dynamics_->interactions()));
+  if (steady_scene(*scene_) && system_->time >= 0.75 * scene_->time.end) {
+    body_forces_->sample_wake(*system_, dynamics_->interactions());
+  }
+  system_->profile.forces += omp_get_wtime() - t0;
 }
 
 double SphSolver::stable_dt() const {
@@ -103,6 +150,7 @@ void SphSolver::advance(double dt) {
   const auto t0 = Clock::now();
   integrator_->step(*system_, *dynamics_, dt);
   if (wave_) wave_->sample(*system_);
+  measure_forces();
   advance_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
@@ -114,6 +162,16 @@ Diagnostics SphSolver::diagnostics() const {
                  {"particles_lost", static_cast<double>(system_->lost)}}};
   if (scene_->initial_as<ColumnState>()) {
     d.values.push_back({"front_position", front_position(*system_, *scene_)});
+  }
+  if (open_) open_->add_diagnostics(*system_, d.values);
+  if (body_forces_ && !force_series_.empty()) {
+    const ForceRecord& r = force_series_.back();
+    const std::string& name = body_forces_->body().name;
+    d.values.push_back({"drag_" + name, r.drag});
+    d.values.push_back({"lift_" + name, r.lift});
+    d.values.push_back({"drag_surface_" + name, r.drag_surface});
+    d.values.push_back({"lift_surface_" + name, r.lift_surface});
+    d.values.push_back({"pressure_difference_" + name, r.pressure_difference});
   }
   if (scene_->domain.has(BoundaryKind::free_surface)) {
     system_->equation_of_state();
@@ -166,6 +224,15 @@ Metrics SphSolver::metrics() const {
     m["pressure_profile_error"] = pressure_profile_error(s, *scene_);
   }
   if (wave_) wave_->add_metrics(s, m);
+  if (open_) open_->add_metrics(s, m);
+  if (open_ || body_forces_) {
+    m["buffer_seconds"] = p.buffers;
+    m["force_seconds"] = p.forces;
+  }
+  if (body_forces_ && !force_series_.empty() && add_force_metrics(*scene_, force_series_, m)) {
+    const double l = body_forces_->recirculation_length();
+    if (std::isfinite(l)) m["recirculation_length"] = l;
+  }
   return m;
 }
 
@@ -200,6 +267,11 @@ void SphSolver::save(Checkpoint& c) const {
     c.write("sph/fluid/" + name, std::span<const double>(*column));
   }
   if (wave_) wave_->save(c);
+  if (open_) open_->save(c);
+  if (body_forces_) {
+    c.write("sph/force_series", std::span<const double>(flatten(force_series_)));
+    body_forces_->save(c);
+  }
 }
 
 void SphSolver::load(const Checkpoint& c) {
@@ -218,6 +290,11 @@ void SphSolver::load(const Checkpoint& c) {
   s.restore_cells();
   s.measure_maxima();
   if (wave_) wave_->load(c);
+  if (open_) open_->load(c);
+  if (body_forces_) {
+    force_series_ = unflatten(c.array("sph/force_series"));
+    body_forces_->load(c);
+  }
 }
 
 }  // namespace parallax::sph

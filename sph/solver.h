@@ -12,9 +12,12 @@
 #include <chrono>
 #include <memory>
 
+#include "core/force_series.h"
 #include "core/solver.h"
+#include "sph/body_forces.h"
 #include "sph/dynamics.h"
 #include "sph/integrators.h"
+#include "sph/open_boundaries.h"
 #include "sph/system.h"
 #include "sph/wave_record.h"
 
@@ -46,6 +49,10 @@ class SphSolver final : public Solver {
   std::unique_ptr<Dynamics> dynamics_;
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<WaveRecord> wave_;
+  std::unique_ptr<OpenBoundaries> open_;     // null without inflow or outflow sides
+  std::unique_ptr<BodyForces> body_forces_;  // the first body of monitor.forces, or null
+  std::vector<ForceRecord> force_series_;    // one record per step
+  void measure_forces();
   double advance_seconds_ = 0.0;
 };
 

@@ -59,6 +59,8 @@ void System::restore_cells() {
 }
 
 void System::after_drift() {
+  bool changed = false;
+  for (const auto& hook : drift_hooks) changed = hook(*this) || changed;
   const double t0 = omp_get_wtime();
   const long n = fluid.size();
   // Branch-free: a periodic axis has no bounds, and NaN fails every comparison.
@@ -82,6 +84,10 @@ void System::after_drift() {
     leaving += inside ? 0 : 1;
   }
   profile.neighbours += omp_get_wtime() - t0;
+  if (changed && leaving == 0) {
+    sort_fluid();
+    return;
+  }
   after_drift(moved2, leaving);
 }
 

@@ -7,7 +7,9 @@
 //   than 1 % stops the run), and the cell lists are rebuilt once a particle has moved more than
 //   half the skin since the last build (positions are wrapped into periodic boxes then).
 #include <array>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "core/vec.h"
 #include "sph/cell_grid.h"
@@ -27,6 +29,8 @@ struct StepMaxima {
 // Wall-clock seconds by kind of work, and the work done.
 struct Profile {
   double neighbours = 0.0, interactions = 0.0, integration = 0.0;
+  double buffers = 0.0;  // open boundaries: exchange, mirror states (sph/open_boundaries.h)
+  double forces = 0.0;   // the bodies' surface integrals and crossing checks
   long sorts = 0, sweeps = 0;
   double pairs = 0.0;    // neighbour pairs inside the support, counted by momentum sweeps
   double targets = 0.0;  // particles those sweeps ran over
@@ -55,6 +59,14 @@ class System {
   Vec hydrostatic_origin = Vec::Zero();  // where rho_H = rho0 (the top of the fluid at rest)
   Profile profile;
   StepMaxima maxima;
+  // Run after every drift, before the lost particles and the cell lists are seen to: the open
+  // boundaries' exchange, the bodies' crossing check (sph/open_boundaries.h, sph/body_forces.h).
+  // Each returns whether it added or removed particles (the lists are then rebuilt).
+  std::vector<std::function<bool(System&)>> drift_hooks;
+  // The force the fluid exerts on the measured body (momentum exchange) at the last momentum
+  // sweep, and that sweep's time.
+  Vec body_force = Vec::Zero();
+  double body_force_time = 0.0;
 
   int dim() const { return settings.dim; }
   const Vec& region_lo() const { return lo_; }

@@ -36,7 +36,11 @@ std::vector<Term> describe_terms(const Scene& scene, const Settings& s) {
        fmt::format("{}, h = {:g} dx = {:.4g} m", kernel_label(s.kernel), s.h_over_dx, s.h)},
       {"equation of state", fmt::format("Tait, gamma = 7, c0 = {:.4g} m/s", s.c0)},
       {"continuity", "sum_b m_b u_ab . grad W_ab (seed §11.3.1.1)"},
-      {"pressure gradient", "-sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad W_ab"}};
+      {"pressure gradient", s.tensile_control
+                                ? "-sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad W_ab; where p_a < 0 "
+                                  "-sum_b m_b (p_b - p_a)/(rho_a rho_b) grad W_ab (Sun et al. 2018 "
+                                  "tensile instability control)"
+                                : "-sum_b m_b (p_a/rho_a^2 + p_b/rho_b^2) grad W_ab"}};
   if (s.delta > 0.0) {
     t.push_back({"density diffusion",
                  fmt::format("delta-SPH (Molteni & Colagrossi 2009), delta = {:g}{}", s.delta,
@@ -56,6 +60,21 @@ std::vector<Term> describe_terms(const Scene& scene, const Settings& s) {
                                            s.acceleration[1], s.acceleration[2])});
   }
   if (scene.domain.has(BoundaryKind::wall)) t.push_back({"walls", wall_detail(scene, s)});
+  if (!scene.bodies.empty()) {
+    const std::string measured =
+        scene.monitor.forces.empty() ? "none" : scene.monitor.forces.front();
+    t.push_back({"bodies", fmt::format("{} circle(s) of boundary particles, {} rings, no-slip "
+                                       "(Adami et al. 2012); force on {} by momentum exchange "
+                                       "and by a surface integral of the interpolated stress",
+                                       scene.bodies.size(), wall_layers(s), measured)});
+  }
+  if (scene.domain.has(BoundaryKind::inflow) || scene.domain.has(BoundaryKind::outflow)) {
+    t.push_back({"open boundaries",
+                 fmt::format("buffers of {} layers: inflow at the prescribed velocity, "
+                             "pressure mirrored from the fluid; outflow velocity mirrored, "
+                             "pressure by the outgoing plane-wave characteristic",
+                             buffer_layers(s))});
+  }
   if (scene.domain.has(BoundaryKind::exact)) {
     t.push_back({"exact boundary", "dummies carrying the exact velocity and pressure"});
   }

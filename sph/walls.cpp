@@ -12,6 +12,10 @@ bool has_dummies(const Boundary& b) {
   return b.kind == BoundaryKind::wall || b.kind == BoundaryKind::exact;
 }
 
+bool is_open(const Boundary& b) {
+  return b.kind == BoundaryKind::inflow || b.kind == BoundaryKind::outflow;
+}
+
 struct Dummy {
   Vec x = Vec::Zero(), u_wall = Vec::Zero();
   bool exact = false, viscous = false;
@@ -30,6 +34,8 @@ bool dummy_at(const Scene& scene, const Settings& s, const std::array<int, 3>& i
     const bool upper = i[a] >= n[a];
     const Boundary& b = d.sides[2 * a + (upper ? 1 : 0)];
     out.x[a] = upper ? d.hi[a] + (i[a] - n[a] + 0.5) * s.dx : d.lo[a] + (i[a] + 0.5) * s.dx;
+    // Beyond an open side the walls beside it go on under its buffer; that alone is no dummy.
+    if (is_open(b)) continue;
     outside = true;
     out.exact = out.exact || b.kind == BoundaryKind::exact;
     free_slip_only = free_slip_only && b.kind == BoundaryKind::wall && b.slip;
@@ -45,6 +51,10 @@ int wall_layers(const Settings& s) {
   return static_cast<int>(std::ceil(s.support() / s.dx - 1e-9));
 }
 
+int buffer_layers(const Settings& s) {
+  return wall_layers(s) + 1;
+}
+
 int lattice_cells(const Scene& scene, const Settings& s, int axis) {
   return std::max(1, static_cast<int>(std::lround(scene.domain.length(axis) / s.dx)));
 }
@@ -55,8 +65,11 @@ void build_walls(const Scene& scene, const Settings& s, WallParticles& walls) {
   std::array<int, 3> n{1, 1, 1}, first{0, 0, 0}, last{1, 1, 1};
   for (int a = 0; a < s.dim; ++a) {
     n[a] = lattice_cells(scene, s, a);
-    first[a] = has_dummies(d.sides[2 * a]) ? -layers : 0;
-    last[a] = n[a] + (has_dummies(d.sides[2 * a + 1]) ? layers : 0);
+    const auto reach = [&](const Boundary& b) {
+      return has_dummies(b) ? layers : is_open(b) ? buffer_layers(s) : 0;
+    };
+    first[a] = -reach(d.sides[2 * a]);
+    last[a] = n[a] + reach(d.sides[2 * a + 1]);
   }
   std::vector<Dummy> dummies;
   std::array<int, 3> i{0, 0, 0};
@@ -82,6 +95,62 @@ void build_walls(const Scene& scene, const Settings& s, WallParticles& walls) {
     walls.volume[k] = s.volume();
     if (dummies[k].exact) walls.exact.push_back(static_cast<int>(k));
   }
+}
+
+void build_bodies(const Scene& scene, const Settings& s, WallParticles& walls) {
+  if (scene.bodies.empty()) return;
+  const std::string measured = scene.monitor.forces.empty() ? "" : scene.monitor.forces.front();
+  struct Ring {
+    double radius;
+    int count;
+    bool measured;
+    Vec center;
+  };
+  std::vector<Ring> rings;
+  long added = 0;
+  for (const Body& body : scene.bodies) {
+    for (int k = 0; k < wall_layers(s); ++k) {
+      const double r = body.radius - (k + 0.5) * s.dx;
+      if (r <= 0.25 * s.dx) break;
+      const int count = std::max(3, static_cast<int>(std::lround(2.0 * M_PI * r / s.dx)));
+      rings.push_back({r, count, body.name == measured, body.center});
+      added += count;
+    }
+  }
+  const long first = walls.size();
+  WallParticles all = walls;
+  all.resize(first + added);
+  // resize cleared the columns: copy the side dummies back.
+  for (long k = 0; k < first; ++k) {
+    for (int a = 0; a < 3; ++a) {
+      all.x[a][k] = walls.x[a][k], all.u_wall[a][k] = walls.u_wall[a][k];
+      all.u_viscous[a][k] = walls.u_viscous[a][k];
+    }
+    all.viscous_weight[k] = walls.viscous_weight[k];
+    all.mass[k] = walls.mass[k], all.rho[k] = walls.rho[k];
+    all.inv_rho[k] = walls.inv_rho[k], all.volume[k] = walls.volume[k];
+  }
+  all.exact = walls.exact;
+  long k = first;
+  for (const Ring& ring : rings) {
+    // Each particle holds its share of the ring's annulus (2 pi r dx); alternate rings are
+    // turned by half a spacing so that the layers interlock.
+    const double volume = 2.0 * M_PI * ring.radius * s.dx / ring.count;
+    const double turn = (&ring - rings.data()) % 2 ? 0.5 : 0.0;
+    for (int j = 0; j < ring.count; ++j, ++k) {
+      const double theta = 2.0 * M_PI * (j + turn) / ring.count;
+      all.x[0][k] = ring.center[0] + ring.radius * std::cos(theta);
+      all.x[1][k] = ring.center[1] + ring.radius * std::sin(theta);
+      all.x[2][k] = 0.0;
+      all.viscous_weight[k] = 1.0;
+      all.on_body[k] = ring.measured ? 1.0 : 0.0;
+      all.volume[k] = volume;
+      all.mass[k] = s.rho0 * volume;
+      all.rho[k] = s.rho0;
+      all.inv_rho[k] = 1.0 / s.rho0;
+    }
+  }
+  walls = std::move(all);
 }
 
 ExactWalls::ExactWalls(const Scene& scene) {

@@ -17,9 +17,16 @@
 namespace parallax::sph {
 
 int wall_layers(const Settings& s);
+// Layers of particles in an inflow or outflow buffer: one more than the walls', so that a
+// particle placed at its back is beyond the support of every fluid particle.
+int buffer_layers(const Settings& s);
 // Lattice cells along an axis of the box (the box length over dx, rounded).
 int lattice_cells(const Scene& scene, const Settings& s, int axis);
 void build_walls(const Scene& scene, const Settings& s, WallParticles& walls);
+// Appends the boundary particles of the scene's bodies (2D circles): rings at R - (k + 1/2) dx,
+// k < wall_layers, each particle holding its share of its ring's annulus (volume 2 pi r dx / n),
+// at rest, no-slip; those of the first body in monitor.forces carry on_body = 1.
+void build_bodies(const Scene& scene, const Settings& s, WallParticles& walls);
 
 // Sets the state of the dummies of `exact` sides from the exact flow at time t.
 class ExactWalls {

@@ -33,10 +33,10 @@ std::vector<LevelRun> run_levels(const Scene& scene, const std::string& solver_n
     options.header = false;
     options.write_fields = fields;
     options.run_metrics = run_metrics;
-    SampleRecorder samples(scene, cross_sample_grid);
+    CrossSamples samples(scene, cross_sample_grid);
     options.on_output = [&](const Solver& s, double t) { samples.record(s, t); };
     const RunResult r = run(scene, *solver, options);
-    samples.write(r.dir / "samples.csv");
+    samples.write(r.dir);
     out.push_back({level, r.summary, r.dir});
   }
   return out;
@@ -78,14 +78,22 @@ const char* CheckOutcome::verdict_text() const {
   return "not run";
 }
 
+const char* sample_file(const std::string& metric) {
+  if (metric == "velocity_difference_l2") return "samples.csv";
+  if (metric == "wake_velocity_difference_l2") return "wake.csv";
+  return nullptr;
+}
+
 double velocity_difference_l2(const Scene& scene, const std::filesystem::path& a,
-                              const std::filesystem::path& b) {
-  if (!std::filesystem::exists(a / "samples.csv") || !std::filesystem::exists(b / "samples.csv"))
-    return NAN;
-  const Samples sa = read_samples(a / "samples.csv"), sb = read_samples(b / "samples.csv");
+                              const std::filesystem::path& b, const std::string& metric) {
+  const char* file = sample_file(metric);
+  if (!file || !std::filesystem::exists(a / file) || !std::filesystem::exists(b / file)) return NAN;
+  const Samples sa = read_samples(a / file), sb = read_samples(b / file);
   if (sa.points.size() != sb.points.size()) return NAN;
   const double unit = coefficient_velocity(scene);
   double worst = NAN;
+  // The wake: at the last time both records share (the steady state, or the end of the run).
+  const bool last_only = metric == "wake_velocity_difference_l2";
   for (std::size_t ka = 0; ka < sa.times.size(); ++ka) {
     const double t = sa.times[ka];
     const auto kb = std::find_if(sb.times.begin(), sb.times.end(), [&](double s) {
@@ -102,7 +110,11 @@ double velocity_difference_l2(const Scene& scene, const std::filesystem::path& a
     }
     if (n == 0) continue;
     const double d = std::sqrt(sum / static_cast<double>(n)) / unit;
-    if (!(d <= worst)) worst = std::isnan(worst) ? d : std::max(worst, d);
+    if (last_only) {
+      worst = d;  // times ascend: the last shared one wins
+    } else if (!(d <= worst)) {
+      worst = std::isnan(worst) ? d : std::max(worst, d);
+    }
   }
   return worst;
 }
@@ -257,20 +269,20 @@ class Judge {
       if (c.above) e = std::max(e, *c.above - v);
       return e;
     };
-    const bool field = c.metric == "velocity_difference_l2";
+    const bool field = sample_file(c.metric) != nullptr;
     const double theirs = other && !field ? metric(*other, c.metric, o) : NAN;
     if (o.broken) return o;
     int worst_level = -1;
     for (const auto& r : chosen) {
       double v = NAN;
       if (field) {
-        v = velocity_difference_l2(scene_, r.dir, other->dir);
+        v = velocity_difference_l2(scene_, r.dir, other->dir, c.metric);
         if (!std::isfinite(v)) {
+          const char* file = sample_file(c.metric);
           o.broken = true;
-          o.detail =
-              fmt::format("{} level {} and {} level {} share no sampled velocity ({}, {})",
-                          r.summary.solver, r.level, other->summary.solver, other->level,
-                          (r.dir / "samples.csv").string(), (other->dir / "samples.csv").string());
+          o.detail = fmt::format("{} level {} and {} level {} share no sampled velocity ({}, {})",
+                                 r.summary.solver, r.level, other->summary.solver, other->level,
+                                 (r.dir / file).string(), (other->dir / file).string());
           return o;
         }
       } else {

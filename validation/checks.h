@@ -63,12 +63,19 @@ struct CheckOutcome {
 double observed_order(const Scene& scene, const std::string& solver,
                       const std::vector<LevelRun>& runs, const std::string& metric);
 
-// The largest, over the output times both runs sampled, RMS difference of the two runs' velocity
-// on the common sample grid (points where both have fluid), in units of the scene's coefficient
-// velocity (an inflow's mean speed, else its velocity scale). NaN when either samples.csv is
-// missing or they share no time.
+// The record a field cross metric compares: samples.csv (velocity_difference_l2), wake.csv
+// (wake_velocity_difference_l2); null for a scalar metric.
+const char* sample_file(const std::string& metric);
+
+// The RMS difference of two runs' sampled velocity (points where both have fluid), in units of
+// the scene's coefficient velocity (an inflow's mean speed, else its velocity scale):
+//   velocity_difference_l2: on the common grid, the largest over the output times both sampled;
+//   wake_velocity_difference_l2: on the wake line behind the measured body, at the last output
+//     time both sampled.
+// NaN when either record is missing or they share no time.
 double velocity_difference_l2(const Scene& scene, const std::filesystem::path& a,
-                              const std::filesystem::path& b);
+                              const std::filesystem::path& b,
+                              const std::string& metric = "velocity_difference_l2");
 
 // Judges every check whose solvers `plan` names; `runs` holds what was run (or read).
 std::vector<CheckOutcome> judge_checks(const Scene& scene, const SceneRuns& runs,

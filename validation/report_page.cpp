@@ -130,6 +130,9 @@ std::string cross_matrices(const SceneReport& r) {
                        metric == "velocity_difference_l2"
                            ? ": largest RMS velocity difference over the shared output times, in "
                              "units of the scene's velocity"
+                       : metric == "wake_velocity_difference_l2"
+                           ? ": RMS velocity difference on the line 2 D behind the body at the "
+                             "last shared output time, in units of the scene's velocity"
                            : ": relative difference of the two solvers' values");
     for (const auto& b : cols[metric]) out += fmt::format("<th>against {}</th>", b);
     out += "</tr>\n";

@@ -24,6 +24,40 @@ SampleRecorder::SampleRecorder(const Scene& scene, int n) {
   }
 }
 
+SampleRecorder::SampleRecorder(std::vector<Vec> points) {
+  samples_.points = std::move(points);
+}
+
+std::vector<Vec> wake_line(const Scene& scene) {
+  std::vector<Vec> out;
+  if (scene.monitor.forces.empty()) return out;
+  for (const Body& b : scene.bodies) {
+    if (b.name != scene.monitor.forces.front()) continue;
+    constexpr int n = 41;
+    for (int k = 0; k < n; ++k) {
+      Vec x = b.center;
+      x[0] += b.radius + 4.0 * b.radius * k / (n - 1);
+      out.push_back(x);
+    }
+  }
+  return out;
+}
+
+CrossSamples::CrossSamples(const Scene& scene, int n) : grid_(scene, n) {
+  std::vector<Vec> wake = wake_line(scene);
+  if (!wake.empty()) wake_.emplace(std::move(wake));
+}
+
+void CrossSamples::record(const Solver& solver, double t) {
+  grid_.record(solver, t);
+  if (wake_) wake_->record(solver, t);
+}
+
+void CrossSamples::write(const std::filesystem::path& dir) const {
+  grid_.write(dir / "samples.csv");
+  if (wake_) wake_->write(dir / "wake.csv");
+}
+
 void SampleRecorder::record(const Solver& solver, double t) {
   std::vector<Vec> u(samples_.points.size());
   solver.sample_velocity(samples_.points, u);

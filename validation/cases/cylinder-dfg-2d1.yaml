@@ -17,6 +17,17 @@ reference:
   length: 0.1
   values: {drag_coefficient: 5.57953523384, lift_coefficient: 0.010618948146, pressure_difference: 0.11752016697, recirculation_length: 0.0847}
 solvers:
+  sph:
+    levels: [{spacing: 0.005}, {spacing: 0.0025}, {spacing: 0.00125}]
+    quick_levels: 1
+    # Against clumping where the wake's pressure is negative: the difference form of the pressure
+    # term there (Sun et al. 2018's tensile instability control), not shifting (which moves
+    # particles across the shear layers with their velocity) nor a background pressure (whose
+    # discrete sum over disordered neighbours pushes particles): 2D-1 at D/20, drag 5.70 with
+    # it, 6.06 with shifting and a background of 2 rho0 U^2, 5.87 with the background alone;
+    # without any, a void opens behind the body at t = 3.4 s (sph/README.md)
+    regularity: none
+    pressure_gradient: tensile_control
   eulerian:
     levels: [{spacing: 0.00625}, {spacing: 0.003125}, {spacing: 0.0015625}]
     quick_levels: 2
@@ -68,3 +79,83 @@ checks:
     kind: residual
     below: 1.0e-10
     about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge
+  # SPH (sph/README.md, "Bodies and open boundaries"): D/20 runs in CI, D/40 and D/80 in the full
+  # report (about 15 min and 2 h on 2 threads)
+  - metric: drag_coefficient
+    solver: sph
+    levels: [0, 1]
+    above: 5.41215
+    below: 5.74692
+    about: drag coefficient (momentum exchange on the body's particles, the mean over the last quarter of the run) within 3 % of 5.57953523384 at D/20 and D/40 (measured +2.1 % at D/20, +2.4 % at D/40 - not converging, sph/README.md)
+  - metric: drag_coefficient
+    solver: sph
+    levels: [2]
+    above: 5.52374
+    below: 5.63533
+    about: drag coefficient within 1 % at D/80
+    open: "the 1 % aim of issue 21 at D/80: not yet run (about 2 h on 2 threads)"
+  - metric: pressure_difference
+    solver: sph
+    levels: [0, 1]
+    above: 0.11399
+    below: 0.12105
+    about: pressure difference between the front and back points within 3 % of 0.11752016697 at D/20 and D/40 (measured +0.004 % at D/20, -2.1 % at D/40)
+  - metric: recirculation_length
+    solver: sph
+    levels: [1]
+    above: 0.080465
+    below: 0.088935
+    about: recirculation length (the mean centre-line profile over the last quarter) within 5 % of 0.0847 at D/40
+    open: "issue 21: measured 0.0628 at D/20 (-26 %) and 0.0641 at D/40 (-24 %): the wake is short and weak, and does not converge to the reference with the spacing (sph/README.md)"
+  - metric: force_balance_difference
+    solver: sph
+    kind: health
+    levels: [0]
+    below: 0.03
+    about: momentum exchange and the surface integral of the interpolated stress agree within 3 % (measured 0.9 % at D/20)
+  - metric: particle_count_imbalance
+    solver: sph
+    kind: health
+    below: 0.5
+    about: particles at t = 0 + in - out - backflow - lost = the fluid's count, exactly (the buffers' bookkeeping)
+  - metric: particles_lost
+    solver: sph
+    kind: health
+    below: 0.5
+    about: no fluid particle leaves the channel but through the outflow buffer
+  - metric: fluid_volume_ratio
+    solver: sph
+    kind: health
+    above: 0.99
+    below: 1.01
+    about: the particles' volumes m / rho tile the channel around the body within 1 % (measured 0.996 at D/20)
+  - metric: drag_coefficient_change
+    solver: sph
+    kind: health
+    below: 0.02
+    about: the drag's mean settles - it moves by less than 2 % between the last two eighths of the run, twice the standard error of an eighth's mean under the acoustic noise (the drag's standard deviation is 5.4 % of its mean at D/20, correlated over about 0.05 s - some 25 independent samples in an eighth); measured 0.9 % at D/20, 0.7 % at D/40
+  - metric: drag_coefficient
+    solver: sph
+    kind: cross
+    against: eulerian
+    against_level: 1
+    levels: [0, 1]
+    below: 0.03
+    about: SPH's drag within 3 % of the Eulerian solver's at D/32 (measured 2.1 % at D/20, 2.4 % at D/40)
+  - metric: pressure_difference
+    solver: sph
+    kind: cross
+    against: eulerian
+    against_level: 1
+    levels: [0, 1]
+    below: 0.03
+    about: SPH's pressure difference within 3 % of the Eulerian solver's at D/32 (measured 0.5 % at D/20, 1.6 % at D/40)
+  - metric: wake_velocity_difference_l2
+    solver: sph
+    kind: cross
+    against: eulerian
+    against_level: 1
+    levels: [1]
+    below: 0.03
+    about: the velocity on the centre line from the rear point 2 D downstream within 3 % of the inflow's mean speed of the Eulerian solver's at D/32 (RMS, the last output)
+    open: "issue 21: measured 0.083 at D/20 and 0.070 at D/40: SPH's recirculation is short and weak (sph/README.md)"

@@ -17,6 +17,17 @@ reference:
   length: 0.1
   values: {drag_coefficient_max: 2.950921575, lift_coefficient_max: 0.47795, pressure_difference: -0.1116}
 solvers:
+  sph:
+    levels: [{spacing: 0.005}, {spacing: 0.0025}, {spacing: 0.00125}]
+    quick_levels: 1
+    # Against clumping where the wake's pressure is negative: the difference form of the pressure
+    # term there (Sun et al. 2018's tensile instability control), not shifting (which moves
+    # particles across the shear layers with their velocity) nor a background pressure (whose
+    # discrete sum over disordered neighbours pushes particles): 2D-1 at D/20, drag 5.70 with
+    # it, 6.06 with shifting and a background of 2 rho0 U^2, 5.87 with the background alone;
+    # without any, a void opens behind the body at t = 3.4 s (sph/README.md)
+    regularity: none
+    pressure_gradient: tensile_control
   eulerian:
     levels: [{spacing: 0.00625}, {spacing: 0.003125}, {spacing: 0.0015625}]
     quick_levels: 1
@@ -44,3 +55,35 @@ checks:
     kind: residual
     below: 1.0e-10
     about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge
+  # SPH (sph/README.md, "Bodies and open boundaries"): D/20 in CI, the targets of issue 21 at D/40
+  # in the full report
+  - metric: particle_count_imbalance
+    solver: sph
+    kind: health
+    below: 0.5
+    about: particles at t = 0 + in - out - backflow - lost = the fluid's count, exactly (the buffers' bookkeeping)
+  - metric: particles_lost
+    solver: sph
+    kind: health
+    below: 0.5
+    about: no fluid particle leaves the channel but through the outflow buffer
+  - metric: fluid_volume_ratio
+    solver: sph
+    kind: health
+    above: 0.98
+    below: 1.02
+    about: the particles' volumes m / rho tile the channel around the body within 2 % (measured 0.993 on 2D-2 at D/20)
+  - metric: drag_coefficient_max
+    solver: sph
+    levels: [1]
+    above: 2.86239393
+    below: 3.03944922
+    about: maximum drag coefficient within 3 % of 2.950921575 (John 2004) at D/40
+    open: "issue 21: not yet run at D/40"
+  - metric: lift_coefficient_max
+    solver: sph
+    levels: [1]
+    above: 0.430155
+    below: 0.525745
+    about: maximum lift coefficient within 10 % of 0.47795 (John 2004) at D/40
+    open: "issue 21: not yet run at D/40"
