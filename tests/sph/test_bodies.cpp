@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <optional>
 
 #include "core/errors.h"
 #include "core/run.h"
@@ -99,6 +101,39 @@ TEST(SphBodies, HighReynoldsNumberRunsBoundedOrStopsCleanly) {
   } else {
     EXPECT_EQ(r.summary.status, "unstable");
     EXPECT_FALSE(r.summary.message.empty());
+  }
+}
+
+// A channel run with a body stopped at a checkpoint and restarted ends where an uninterrupted one
+// does: buffers, counters, the force history and the wake's mean ride in the checkpoint.
+TEST(SphBodies, RestartedChannelRunEqualsUninterruptedOne) {
+  const auto root = scene_testing::scratch("sph", "channel-restart");
+  std::filesystem::remove_all(root);
+  std::string yaml = channel(0.01, 0.3, true);
+  yaml.replace(yaml.find("end: 0.5"), 8, "end: 0.2");
+  const Scene scene = parse_scene(yaml, "restart.yaml", {}, solver_schemas());
+  auto go = [&](const std::string& dir, std::optional<long> stop, bool restart) {
+    SphSolver solver;
+    RunOptions o;
+    o.out_dir = root / dir;
+    o.progress = o.header = false;
+    o.write_fields = false;
+    o.stop_after_steps = stop;
+    o.restart = restart;
+    return run(scene, solver, o);
+  };
+  const RunResult whole = go("whole", std::nullopt, false);
+  ASSERT_EQ(whole.summary.status, "ok") << whole.summary.message;
+  go("split", whole.summary.steps / 2, false);
+  const RunResult second = go("split", std::nullopt, true);
+  ASSERT_EQ(second.summary.status, "ok") << second.summary.message;
+  EXPECT_EQ(second.summary.steps, whole.summary.steps);
+  for (const char* m : {"kinetic_energy", "drag_coefficient", "drag_coefficient_surface",
+                        "particles_inflow", "particles_outflow", "fluid_particles",
+                        "recirculation_length", "particle_count_imbalance"}) {
+    ASSERT_TRUE(whole.summary.metrics.count(m)) << m;
+    const double a = whole.summary.metrics.at(m), b = second.summary.metrics.at(m);
+    EXPECT_NEAR(a, b, 1e-12 * std::abs(a)) << m;
   }
 }
 
