@@ -63,7 +63,9 @@ endif()
 add_test(NAME report.quick
   COMMAND parallax report --quick --out ${CMAKE_BINARY_DIR}/report-quick
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties(report.quick PROPERTIES TIMEOUT 1800)
+# The longest entry (every scene's quick levels in turn, the SPH cylinders among them): started
+# first, so that the others share the second core beside it rather than wait for it at the end.
+set_tests_properties(report.quick PROPERTIES TIMEOUT 1800 COST 10000)
 
 # Where ParaView is installed (python3-paraview; not a dependency): open the exact solver's outputs.
 find_program(PVPYTHON pvpython)

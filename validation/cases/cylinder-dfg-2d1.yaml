@@ -83,7 +83,13 @@ checks:
   # report (about 15 min and 2 h on 2 threads)
   - metric: drag_coefficient
     solver: sph
-    levels: [0, 1]
+    levels: [0]
+    above: 5.41215
+    below: 5.74692
+    about: drag coefficient (momentum exchange on the body's particles, the mean over the last quarter of the run) within 3 % of 5.57953523384 at D/20 and D/40 (measured +2.1 % at D/20, +2.4 % at D/40 - not converging, sph/README.md)
+  - metric: drag_coefficient
+    solver: sph
+    levels: [1]
     above: 5.41215
     below: 5.74692
     about: drag coefficient (momentum exchange on the body's particles, the mean over the last quarter of the run) within 3 % of 5.57953523384 at D/20 and D/40 (measured +2.1 % at D/20, +2.4 % at D/40 - not converging, sph/README.md)
@@ -96,7 +102,13 @@ checks:
     open: "the 1 % aim of issue 21 at D/80: not yet run (about 2 h on 2 threads)"
   - metric: pressure_difference
     solver: sph
-    levels: [0, 1]
+    levels: [0]
+    above: 0.11399
+    below: 0.12105
+    about: pressure difference between the front and back points within 3 % of 0.11752016697 at D/20 and D/40 (measured +0.004 % at D/20, -2.1 % at D/40)
+  - metric: pressure_difference
+    solver: sph
+    levels: [1]
     above: 0.11399
     below: 0.12105
     about: pressure difference between the front and back points within 3 % of 0.11752016697 at D/20 and D/40 (measured +0.004 % at D/20, -2.1 % at D/40)
@@ -139,7 +151,15 @@ checks:
     kind: cross
     against: eulerian
     against_level: 1
-    levels: [0, 1]
+    levels: [0]
+    below: 0.03
+    about: SPH's drag within 3 % of the Eulerian solver's at D/32 (measured 2.1 % at D/20, 2.4 % at D/40)
+  - metric: drag_coefficient
+    solver: sph
+    kind: cross
+    against: eulerian
+    against_level: 1
+    levels: [1]
     below: 0.03
     about: SPH's drag within 3 % of the Eulerian solver's at D/32 (measured 2.1 % at D/20, 2.4 % at D/40)
   - metric: pressure_difference
@@ -147,7 +167,15 @@ checks:
     kind: cross
     against: eulerian
     against_level: 1
-    levels: [0, 1]
+    levels: [0]
+    below: 0.03
+    about: SPH's pressure difference within 3 % of the Eulerian solver's at D/32 (measured 0.5 % at D/20, 1.6 % at D/40)
+  - metric: pressure_difference
+    solver: sph
+    kind: cross
+    against: eulerian
+    against_level: 1
+    levels: [1]
     below: 0.03
     about: SPH's pressure difference within 3 % of the Eulerian solver's at D/32 (measured 0.5 % at D/20, 1.6 % at D/40)
   - metric: wake_velocity_difference_l2

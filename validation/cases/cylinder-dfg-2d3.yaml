@@ -18,8 +18,10 @@ reference:
   values: {drag_coefficient_max: 2.950921575, lift_coefficient_max: 0.47795, pressure_difference: -0.1116}
 solvers:
   sph:
+    # Not in the quick report (CI): at D/20 it costs 250 s, over CI's budget; D/10 is too coarse
+    # (11 particles lost, force spikes of 11 and 17 as the inflow stops). Full report only.
     levels: [{spacing: 0.005}, {spacing: 0.0025}, {spacing: 0.00125}]
-    quick_levels: 1
+    quick_levels: 0
     # Against clumping where the wake's pressure is negative: the difference form of the pressure
     # term there (Sun et al. 2018's tensile instability control), not shifting (which moves
     # particles across the shear layers with their velocity) nor a background pressure (whose
@@ -55,8 +57,8 @@ checks:
     kind: residual
     below: 1.0e-10
     about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge
-  # SPH (sph/README.md, "Bodies and open boundaries"): D/20 in CI, the targets of issue 21 at D/40
-  # in the full report
+  # SPH (sph/README.md, "Bodies and open boundaries"): the full report only (D/20 health, the
+  # targets of issue 21 at D/40)
   - metric: particle_count_imbalance
     solver: sph
     kind: health
