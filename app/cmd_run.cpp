@@ -18,7 +18,7 @@ struct RunArgs {
   std::string scene, solver, out, restart;
   int level = 0;
   std::vector<std::string> overrides;
-  bool quiet = false, no_fields = false;
+  bool quiet = false, no_fields = false, force = false;
   long stop_after = -1;
   int sample_grid = 0;
   int spectrum = 0;
@@ -52,6 +52,7 @@ int execute(const RunArgs& a) {
   options.progress = !a.quiet;
   options.header = !a.quiet;
   options.write_fields = !a.no_fields;
+  options.replace_existing = a.force;
   if (a.stop_after >= 0) options.stop_after_steps = a.stop_after;
   options.run_metrics = run_metrics;
   std::unique_ptr<CrossSamples> samples;
@@ -88,14 +89,24 @@ Command add_run(CLI::App& app) {
                                      "Run one solver on a scene; writes fields, monitor.csv, "
                                      "summary.json and a checkpoint to a run directory");
   run->add_option("scene", args->scene, "scene file (YAML)");
-  run->add_option("--solver,-s", args->solver, "exact, eulerian, lagrangian or sph");
+  run->add_option("--solver,-s", args->solver, "exact, eulerian, lagrangian, sph or spectral");
   run->add_option("--level,-l", args->level, "index into the scene's levels for this solver")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return v.find_first_not_of("0123456789") == std::string::npos && v.size() < 6
+                       ? std::string()
+                       : "a level is an index 0, 1, 2, ... into the scene's levels for the "
+                         "solver (parallax info SCENE lists them), not '" +
+                             v + "'";
+          },
+          "LEVEL", "level index"));
   run->add_option("--out,-o", args->out, "run directory (default runs/<scene>/<solver>-L<level>)");
   run->add_option("--set", args->overrides, "override a scene key: --set fluid.viscosity=5e-4")
       ->allow_extra_args(false);
   run->add_option("--restart", args->restart,
                   "continue the run in this directory from its checkpoint");
+  run->add_flag("--force", args->force,
+                "replace a run already in the output directory (refused without it)");
   run->add_flag("--quiet,-q", args->quiet, "no header and no progress line");
   run->add_flag("--no-fields", args->no_fields, "do not write field output");
   run->add_option("--stop-after-steps", args->stop_after,

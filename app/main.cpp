@@ -2,7 +2,11 @@
 // Arguments after a lone "--" go to PETSc: parallax run scene.yaml --solver eulerian --
 // -ksp_monitor
 #include <fmt/format.h>
+#include <hdf5.h>
 #include <petscsys.h>
+
+#include <cstdio>
+#include <cstdlib>
 
 #include <string>
 #include <vector>
@@ -70,6 +74,16 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     if (parallax::is_root()) fmt::print(stderr, "error: {}\n", e.what());
     code = 2;
+  }
+  // After a write that failed (a full disk), HDF5 may still hold a file it could not close, and its
+  // own shutdown inside MPI_Finalize then crashes closing it (HDF5 1.10.8, H5F__close_cb). Leave
+  // without that shutdown: nothing is lost, since a checkpoint is renamed over the last one only
+  // once complete, and the index of the fields lists only outputs that were written whole.
+  if (code != 0 && H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_FILE) > 0) {
+    std::fflush(stdout);
+    std::fflush(stderr);
+    if (parallax::ranks() > 1) MPI_Abort(parallax::world(), code);
+    std::_Exit(code);
   }
   PetscFinalize();
   return code;

@@ -1,7 +1,9 @@
 #pragma once
 // Checkpoints: everything a run needs to continue as if it had not stopped. Written atomically: the
 // data go to `checkpoint.h5.tmp`, which is renamed over `checkpoint.h5` only once complete, so an
-// interrupted write leaves the previous checkpoint intact and readable.
+// interrupted write leaves the previous checkpoint intact and readable. A header before the HDF5
+// data (its user block) holds the file's length and a CRC-32 of its contents; open() checks them
+// before HDF5 reads the file, so a truncated or corrupted checkpoint is an InputError saying so.
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -19,7 +21,8 @@ class Checkpoint {
  public:
   // Opens `<path>.tmp` for writing; commit() renames it to `path`.
   static Checkpoint create(const std::filesystem::path& path);
-  // Opens an existing checkpoint for reading; InputError naming the file when it is not one.
+  // Opens an existing checkpoint for reading (collective); InputError naming the file when it is
+  // not one, or is truncated or corrupted.
   static Checkpoint open(const std::filesystem::path& path);
   ~Checkpoint();
   Checkpoint(Checkpoint&&) noexcept;

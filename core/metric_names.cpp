@@ -25,6 +25,8 @@ const std::vector<std::string>& metric_names() {
       "shake_iterations_mean", "node_alternation_energy_max",
       // lagrangian, scheme spectral: grid-scale content, the bottom line's work, the Newton solve
       "nyquist_energy_max", "bottom_work", "newton_iterations_mean", "jacobian_factorizations",
+      // lagrangian, scheme spectral: J where it is imposed (a residual) and at the nodes (an error)
+      "jacobian_constraint_residual_max", "jacobian_node_error",
       // sph: where the time goes (s) and the mean neighbour count inside the kernel support
       "neighbour_search_seconds", "interaction_seconds", "integration_seconds",
       "neighbours_per_particle",

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/parallel.h"
 
@@ -37,16 +38,30 @@ MonitorLog::MonitorLog(std::filesystem::path csv, bool resume, double resume_tim
 
 void MonitorLog::open_for_append() {
   if (!is_root()) return;
-  // Rewritten once from the kept rows, so that rows past a restart point are dropped.
-  out_.open(path_, std::ios::trunc);
-  out_ << fmt::format("{}\n", fmt::join(columns_, ","));
-  for (const auto& row : rows_) out_ << fmt::format("{:.12g}\n", fmt::join(row, ","));
+  // Rewritten once from the kept rows, so that rows past a restart point are dropped: into a
+  // temporary file renamed over the old one, never in place, since a run killed during an in-place
+  // rewrite (the rows reach the disk a buffer at a time) left only the first few kilobytes, and
+  // the next restart lost the rows up to its checkpoint for good.
+  std::filesystem::path tmp = path_;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << fmt::format("{}\n", fmt::join(columns_, ","));
+    for (const auto& row : rows_) out << fmt::format("{}\n", fmt::join(row, ","));
+    out.close();
+    if (!out) throw std::runtime_error(fmt::format("{}: cannot write (disk full?)", tmp.string()));
+  }
+  std::filesystem::rename(tmp, path_);
+  out_.open(path_, std::ios::app);
   written_ = rows_.size();
 }
 
 Diagnostics MonitorLog::record(const Scene& scene, const Solver& solver, long step, double t,
                                double dt) {
   const Diagnostics d = solver.diagnostics();
+  // The same state again (the final sample of a run whose last monitor event fell on its end): one
+  // row per step, so that differences in t never hold a zero.
+  if (!rows_.empty() && rows_.back()[1] == static_cast<double>(step)) return d;
   std::vector<std::string> names = {"t", "step", "dt", "kinetic_energy"};
   std::vector<double> row = {t, static_cast<double>(step), dt, d.kinetic_energy};
   for (const auto& [name, value] : d.values) names.push_back(name), row.push_back(value);
@@ -82,9 +97,12 @@ void MonitorLog::flush() {
     open_for_append();
   }
   for (; written_ < rows_.size(); ++written_) {
-    out_ << fmt::format("{:.12g}\n", fmt::join(rows_[written_], ","));
+    // Shortest round-trip digits: a restart reads these rows back, and metrics computed from them
+    // (decay rates, phase speeds) must equal an uninterrupted run's bitwise.
+    out_ << fmt::format("{}\n", fmt::join(rows_[written_], ","));
   }
   out_.flush();
+  if (!out_) throw std::runtime_error(fmt::format("{}: cannot write (disk full?)", path_.string()));
 }
 
 std::vector<double> MonitorLog::column(const std::string& name) const {

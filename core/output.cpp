@@ -286,7 +286,16 @@ std::vector<EntryInfo> read_index(const std::filesystem::path& index) {
 FieldSeries::FieldSeries(std::filesystem::path run_dir, bool resume, double resume_time)
     : dir_(std::move(run_dir)), xdmf_(dir_ / "fields.xdmf") {
   on_root([&] { std::filesystem::create_directories(dir_ / "fields"); });
-  if (!resume) return;
+  if (!resume) {
+    // A fresh run in a directory that holds an earlier attempt's outputs (one killed before its
+    // first checkpoint, started again): that attempt's index is emptied before the files it lists
+    // are overwritten, so that fields.xdmf never lists a file being rewritten.
+    on_root([&] {
+      if (std::filesystem::exists(dir_ / "fields" / "index.json") || std::filesystem::exists(xdmf_))
+        write_index();
+    });
+    return;
+  }
   const double limit = resume_time + 1e-9 * std::max(1.0, std::abs(resume_time));
   std::vector<std::string> dropped;
   for (EntryInfo& e : read_index(dir_ / "fields" / "index.json")) {
@@ -300,10 +309,10 @@ FieldSeries::FieldSeries(std::filesystem::path run_dir, bool resume, double resu
   }
   // The outputs after the restart time belong to the abandoned part of the run: the index forgets
   // them at once, and their files go so that the new ones numbered after the kept ones replace
-  // them.
+  // them (the index first: it never lists a removed file).
   on_root([&] {
-    for (const auto& file : dropped) std::filesystem::remove(dir_ / file);
     write_index();
+    for (const auto& file : dropped) std::filesystem::remove(dir_ / file);
   });
 }
 

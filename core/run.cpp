@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <exception>
 
 #include "core/checkpoint.h"
 #include "core/errors.h"
@@ -82,6 +83,7 @@ void save_checkpoint(const std::filesystem::path& dir, const Scene& scene, const
   c.write("run/output_taken", s.output.taken());
   c.write("run/checkpoint_taken", s.checkpoint.taken());
   c.write("run/monitor_taken", s.monitor.taken());
+  c.write("run/mpi_ranks", static_cast<long>(ranks()));
   solver.save(c);
   c.commit();
 }
@@ -177,6 +179,7 @@ class RunLoop {
 
  private:
   void begin();
+  void claim_directory();
   void step_once();
   void sample(bool force);
   void write_fields();
@@ -201,6 +204,7 @@ class RunLoop {
   Clock::time_point start_ = Clock::now(), loop_start_ = Clock::now(),
                     last_checkpoint_ = Clock::now();
   double last_dt_ = 0.0;
+  double attempt_dt_ = 0.0;  // the step being taken, while the solver takes it
   bool stopped_ = false;
   RunResult result_;
 };
@@ -211,11 +215,23 @@ void RunLoop::begin() {
   state_.checkpoint = Schedule(scene_.output.checkpoint_interval, end);
   state_.monitor = Schedule(scene_.monitor.interval.value_or(end / 1000.0), end);
   // Everything that can refuse the run comes before anything is written.
-  check_startable(scene_, solver_, opt_.level);
   const Resolution& level = scene_.level(std::string(solver_.name()), opt_.level);
-  solver_.start(scene_, level);
+  try {
+    check_startable(scene_, solver_, opt_.level);
+    solver_.start(scene_, level);
+  } catch (const InputError& e) {
+    if (!opt_.restart) throw;
+    // A restart on another rank count than the checkpoint's, refused by a one-rank solver: say so.
+    const auto file = dir_ / "checkpoint.h5";
+    const Checkpoint c = Checkpoint::open(file);
+    const long written = c.has("run/mpi_ranks") ? c.integer("run/mpi_ranks") : 0;
+    throw InputError(fmt::format("restarting {} (written on {} rank{}) on {} rank{}: {}",
+                                 file.string(), written, written == 1 ? "" : "s", ranks(),
+                                 ranks() == 1 ? "" : "s", e.what()));
+  }
   check_fixed_dt(scene_, solver_, level);
   dt_fixed_ = fixed_dt(scene_, level);
+  if (!opt_.restart) claim_directory();
   if (opt_.header && is_root()) print_run_header(scene_, solver_, level, opt_.level, dir_);
   if (is_root()) std::filesystem::create_directories(dir_);
   MPI_Barrier(world());
@@ -232,7 +248,44 @@ void RunLoop::begin() {
   guard_.check(d0);
   sample(true);
   if (state_.output.due(0.0)) write_fields();
+  // The checkpoint at t = 0 is the scheduled one: the next is an interval later (not taken, it
+  // would stay the next event, and the first step would be of length zero). Taken before it is
+  // written, so that a run restarted from it does not take it again.
+  if (state_.checkpoint.due(0.0)) state_.checkpoint.take();
   checkpoint();
+}
+
+// The files a run writes in its directory (README, "Outputs"), and those the commands add beside.
+const char* const run_files[] = {"summary.json",      "summary.json.tmp", "checkpoint.h5",
+                                 "checkpoint.h5.tmp", "monitor.csv",      "fields.xdmf",
+                                 "fields.xdmf.tmp",   "fields",           "samples.csv",
+                                 "wake.csv",          "spectrum.csv"};
+
+void RunLoop::claim_directory() {
+  const bool finished = std::filesystem::exists(dir_ / "summary.json");
+  const bool resumable = std::filesystem::exists(dir_ / "checkpoint.h5");
+  if (!finished && !resumable) return;
+  if (!opt_.replace_existing) {
+    std::string what = "a run that can continue (checkpoint.h5)";
+    if (finished) {
+      what = "a finished run (summary.json)";
+      try {
+        const Summary s = read_summary(dir_ / "summary.json");
+        what = fmt::format("a finished run (summary.json: {} {} level {}, status {}, t = {:.6g} s)",
+                           s.scene, s.solver, s.level, s.status, s.time);
+      } catch (const std::exception&) {
+      }
+    }
+    throw InputError(fmt::format(
+        "{}: the output directory holds {}; give --force to replace it, --restart {} to continue "
+        "it, or another --out",
+        dir_.string(), what, dir_.string()));
+  }
+  MPI_Barrier(world());  // every rank has looked before rank 0 removes
+  if (is_root()) {
+    for (const char* name : run_files) std::filesystem::remove_all(dir_ / name);
+  }
+  MPI_Barrier(world());
 }
 
 void RunLoop::sample(bool force) {
@@ -275,7 +328,17 @@ void RunLoop::step_once() {
   double event = std::min(state_.output.next(), scene_.time.end);
   if (scene_.output.checkpoint_interval) event = std::min(event, state_.checkpoint.next());
   const double dt = step_to_event(state_.t, dt_fixed_.value_or(bound), event);
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    // An event behind the clock or not taken: a fault of this loop, never a step to take.
+    throw std::logic_error(fmt::format(
+        "run loop: step {} from t = {:.17g} s would have length {} (next output {:.17g} s, "
+        "checkpoint {:.17g} s, end {:.17g} s)",
+        state_.step + 1, state_.t, dt, state_.output.next(), state_.checkpoint.next(),
+        scene_.time.end));
+  }
+  attempt_dt_ = dt;
   solver_.advance(dt);
+  attempt_dt_ = 0.0;
   last_dt_ = dt;
   state_.t += dt;
   ++state_.step;
@@ -317,17 +380,22 @@ void RunLoop::finish(const std::string& status, const std::string& message, bool
   }
   if (log_) log_->flush();
   if (is_root()) write_summary(dir_ / "summary.json", s);
-  result_.exit_code = status == "ok" ? 0 : 2;
+  result_.exit_code = status == "ok" || status == "stopped" ? 0 : 2;
   result_.dir = dir_;
 }
 
 void RunLoop::stopped(Progress& progress, const std::string& status, const std::string& why,
                       bool measured) {
   progress.finish(status);
+  // A stop inside a step names the step and its interval: the solver's reason may give a time
+  // inside it or at its end, while the loop's time (and the summary's) is the last completed step.
+  const std::string where =
+      attempt_dt_ > 0.0 ? fmt::format("step {} (from t = {:.6g} s to {:.6g} s, not completed)",
+                                      state_.step + 1, state_.t, state_.t + attempt_dt_)
+                        : fmt::format("after step {} (t = {:.6g} s)", state_.step, state_.t);
   finish(status,
-         fmt::format("step {}, t = {:.6g} s: {}; the last good state is the checkpoint and fields "
-                     "written before",
-                     state_.step, state_.t, why),
+         fmt::format("{}: {}; the last good state is the checkpoint and fields written before",
+                     where, why),
          measured);
 }
 
@@ -355,11 +423,14 @@ RunResult RunLoop::execute() {
       }
     }
     if (stopped_) {
-      progress.finish("interrupted");
-      const std::string why = stop_signal
+      // A signal interrupts the run (exit 2); --stop-after-steps is a stop that was asked for, an
+      // ok end of the command (exit 0) with status "stopped". Both continue from the checkpoint.
+      const bool signalled = stop_signal != 0;
+      progress.finish(signalled ? "interrupted" : "stopped");
+      const std::string why = signalled
                                   ? fmt::format("interrupted by signal {}", int(stop_signal))
-                                  : fmt::format("stopped after step {}", state_.step);
-      finish("failed",
+                                  : fmt::format("stopped after step {} as asked", state_.step);
+      finish(signalled ? "interrupted" : "stopped",
              fmt::format("{} at t = {:.6g} s; checkpoint written, continue with "
                          "`parallax run --restart {}`",
                          why, state_.t, dir_.string()),
@@ -375,6 +446,15 @@ RunResult RunLoop::execute() {
     stopped(progress, "unstable", e.what(), measured);
   } catch (const SolverFailure& e) {
     stopped(progress, "failed", e.what(), false);
+  } catch (const std::exception& e) {
+    // Anything else (a write that failed, a fault of ours): the run ends failed with the reason in
+    // its summary, if one can still be written; if not (a full disk), the first error goes up.
+    const std::exception_ptr first = std::current_exception();
+    try {
+      stopped(progress, "failed", e.what(), false);
+    } catch (const std::exception&) {
+      std::rethrow_exception(first);
+    }
   }
   return result_;
 }

@@ -26,6 +26,10 @@ struct RunOptions {
   bool progress = true;                  // the progress line (rank 0, stderr)
   bool header = true;                    // the run header (groups, terms, bounds)
   bool write_fields = true;
+  // A fresh run into a directory that already holds a run (summary.json or checkpoint.h5): refuse
+  // with an InputError naming it (the command line without --force), or replace it, its files
+  // removed once the new run is known to start (library callers, tests, --force).
+  bool replace_existing = true;
   RunMetrics run_metrics;
   // Called at every output time (t = 0, each output interval, the end), fields written or not:
   // bench samples every solver on one probe grid at the same times through it.
@@ -34,7 +38,7 @@ struct RunOptions {
 
 struct RunResult {
   Summary summary;
-  int exit_code = 0;  // 0 ok, 2 failed or unstable
+  int exit_code = 0;  // 0 ok or stopped as asked, 2 failed, unstable or interrupted
   std::filesystem::path dir;
 };
 
@@ -64,7 +68,7 @@ struct RestartInfo {
 RestartInfo read_restart_info(const std::filesystem::path& dir);
 
 // Installs SIGINT/SIGTERM handlers that make the run loop stop after the current step, writing a
-// checkpoint and a summary ("failed: interrupted by signal ...").
+// checkpoint and a summary (status "interrupted": "interrupted by signal ...", exit code 2).
 void install_signal_handlers();
 
 }  // namespace parallax

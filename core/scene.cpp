@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -137,8 +138,24 @@ Scene parse_scene(const std::string& text, const std::string& file_label_text,
   try {
     document = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(fmt::format("{}:{}:{}: not valid YAML: {}", file_label_text, e.mark.line + 1,
-                                 e.mark.column + 1, e.msg));
+    // YAML indents with spaces only; a tab gives yaml-cpp's "illegal map value" or the like far
+    // from the point. Name the first tab when there is one, at or before the error's line.
+    std::string hint;
+    int line = 1, column = 1;
+    for (const char c : text) {
+      if (c == '\t') {
+        if (e.mark.line < 0 || line <= e.mark.line + 1)
+          hint = fmt::format(" (line {} column {} holds a tab: YAML indents with spaces)", line,
+                             column);
+        break;
+      }
+      if (c == '\n')
+        ++line, column = 1;
+      else
+        ++column;
+    }
+    throw InputError(fmt::format("{}:{}:{}: not valid YAML: {}{}", file_label_text, e.mark.line + 1,
+                                 e.mark.column + 1, e.msg, hint));
   }
   if (!document.IsMap()) {
     throw InputError(
@@ -156,6 +173,11 @@ Scene parse_scene(const std::string& text, const std::string& file_label_text,
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides,
                  const SolverSchemas& schemas) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(fmt::format("{}: is a directory, not a scene file (give a .yaml file)", path));
+  if (!std::filesystem::exists(path, ec))
+    throw InputError(fmt::format("{}: no such scene file", path));
   std::ifstream in(path);
   if (!in) throw InputError(fmt::format("{}: cannot read the scene file", path));
   std::stringstream buffer;

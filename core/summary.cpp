@@ -60,7 +60,8 @@ void write_summary(const std::filesystem::path& file, const Summary& s) {
   {
     std::ofstream out(tmp);
     out << j.dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out.close();  // the last bytes reach the disk here: a full disk fails here, not before
+    if (!out) throw std::runtime_error(tmp.string() + ": cannot write (disk full?)");
   }
   std::filesystem::rename(tmp, file);
 }

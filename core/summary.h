@@ -17,7 +17,7 @@ struct Summary {
   double wall_seconds = 0.0;    // the run loop's wall time, restarts included
   double peak_memory_mb = 0.0;  // peak resident memory, summed over MPI ranks
   int threads = 1, mpi_ranks = 1;
-  std::string status = "ok";  // "ok", "unstable", "failed"
+  std::string status = "ok";  // "ok", "unstable", "failed", "stopped" (asked), "interrupted"
   std::string message;
   Metrics metrics;
   Metrics errors;  // |metric - reference| / |reference| where the scene has one

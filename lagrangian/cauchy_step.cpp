@@ -5,7 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <span>
+#include <stdexcept>
+#include <vector>
 
+#include "core/checkpoint.h"
 #include "core/errors.h"
 
 namespace parallax::lagrangian {
@@ -101,7 +105,8 @@ void CauchyStep::factor(const SpectralState& s, const SpectralGrid::Gradient& g0
   k.block(2 * nc, nb * na, na, na) = c * g.times(Field(xa), eye);
   k.block(2 * nc, nn + nb * na, na, na) = c * g.times(Field(ya), eye);
   for (int i = 0; i < na; ++i) k(2 * nc + na + i, nn + i) = 1.0;
-  lu_.compute(k);
+  jacobian_ = std::move(k);
+  lu_.compute(jacobian_);
   factored_ = true;
   factored_dt_ = dt, factored_dt_prev_ = s.dt_prev;
   ++factorizations_;
@@ -169,6 +174,33 @@ void CauchyStep::step(SpectralState& s, double dt) {
   s.vx = vx, s.vy = vy;
   s.x = std::move(x1), s.y = std::move(y1);
   s.t = t1, s.dt_prev = dt;
+}
+
+void CauchyStep::save(Checkpoint& c, const std::string& prefix) const {
+  c.write(prefix + "/scalars",
+          std::vector<double>{factored_ ? 1.0 : 0.0, factored_dt_, factored_dt_prev_,
+                              static_cast<double>(last_iterations_),
+                              static_cast<double>(total_iterations_),
+                              static_cast<double>(factorizations_)});
+  if (factored_)
+    c.write(prefix + "/jacobian", std::span<const double>(jacobian_.data(), jacobian_.size()));
+}
+
+void CauchyStep::load(const Checkpoint& c, const std::string& prefix) {
+  const std::vector<double> s = c.array(prefix + "/scalars");
+  if (s.size() != 6) throw std::runtime_error(prefix + "/scalars: expected 6 values");
+  factored_ = s[0] != 0.0;
+  factored_dt_ = s[1], factored_dt_prev_ = s[2];
+  last_iterations_ = static_cast<int>(s[3]);
+  total_iterations_ = std::lround(s[4]), factorizations_ = std::lround(s[5]);
+  if (!factored_) return;
+  const long n = 2 * grid_.node_count();
+  const std::vector<double> k = c.array(prefix + "/jacobian");
+  if (static_cast<long>(k.size()) != n * n)
+    throw std::runtime_error(
+        fmt::format("{}/jacobian: {} values, expected {}", prefix, k.size(), n * n));
+  jacobian_ = Eigen::Map<const Eigen::MatrixXd>(k.data(), n, n);
+  lu_.compute(jacobian_);  // the same matrix, the same LU: not counted as a factorization
 }
 
 }  // namespace parallax::lagrangian

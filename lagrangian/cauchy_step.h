@@ -15,8 +15,13 @@
 // its discrete initial value. Newton with the LU of an earlier Jacobian (refactored when the
 // iteration slows), to `tolerance` on each equation's residual.
 #include <functional>
+#include <string>
 
 #include "lagrangian/spectral_grid.h"
+
+namespace parallax {
+class Checkpoint;
+}
 
 namespace parallax::lagrangian {
 
@@ -57,6 +62,12 @@ class CauchyStep {
   long total_iterations() const { return total_iterations_; }
   long factorizations() const { return factorizations_; }
 
+  // The Newton iteration's own state: the Jacobian whose LU later steps reuse, the steps it was
+  // made for and the counters. A restarted run that refactored instead would iterate differently
+  // (its counters, and the iterates to the tolerance) from the uninterrupted run.
+  void save(Checkpoint& c, const std::string& prefix) const;
+  void load(const Checkpoint& c, const std::string& prefix);
+
  private:
   // The residual at (x1, y1); g0 is the gradient at the step's start, fixed over the step.
   Eigen::VectorXd residual(const SpectralState& s, const SpectralGrid::Gradient& g0,
@@ -71,6 +82,7 @@ class CauchyStep {
   std::function<Eigen::RowVectorXd(double)> bottom_;
   CauchyStepOptions o_;
   Eigen::VectorXd j0_, omega0_;
+  Eigen::MatrixXd jacobian_;  // the matrix lu_ factors (kept for checkpoints)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   bool factored_ = false;
   double factored_dt_ = 0, factored_dt_prev_ = 0;

@@ -60,7 +60,7 @@ class SchemeSolver : public Solver {
     s.insert(s.begin() + 1,
              {"grid_scale_limit",
               OptionKind::number,
-              1e-8,
+              kResolvedGridScalePower,
               "scheme spectral: the run stops (status unstable) when the highest Fourier mode in a "
               "holds more than this share of the node velocities' power",
               {},

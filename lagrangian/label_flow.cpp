@@ -98,6 +98,15 @@ std::unique_ptr<LabelFlow> make_label_flow(const Scene& scene, std::string* why)
     *why = "the label solver is two-dimensional";
     return nullptr;
   }
+  // Terms the label dynamics do not build: refused, never silently left out.
+  if (!scene.bodies.empty()) {
+    *why = "the label solver builds no immersed bodies";
+    return nullptr;
+  }
+  if (scene.body_force) {
+    *why = "the label solver builds no body force term";
+    return nullptr;
+  }
   if (scene.initial_as<GerstnerState>()) {
     if (!sides_are(d, BoundaryKind::periodic, BoundaryKind::exact, BoundaryKind::free_surface)) {
       *why =

@@ -156,7 +156,19 @@ void SpectralLabelSolver::start(const Scene& scene, const Resolution& level) {
 void SpectralLabelSolver::advance(double dt) {
   const Field ax = state_.ax, ay = state_.ay;
   const double dt_before = state_.dt_prev;
-  step_->step(state_, dt);
+  try {
+    step_->step(state_, dt);
+  } catch (const SolverFailure& e) {
+    // A step that cannot be solved on a map that was already unresolved (grid_scale_limit lifted
+    // past the default, as to watch an instability grow) is the instability's end, not a fault of
+    // the solve: unstable, with the grid-scale power that the default bound would have stopped.
+    if (!(last_.nyquist > kResolvedGridScalePower)) throw;
+    throw SolverUnstable(fmt::format(
+        "{}; before the step the highest Fourier mode in a held {:.3g} of the node velocities' "
+        "power, past the {:g} up to which the map counts as resolved (the default of "
+        "grid_scale_limit): the growth broke the step",
+        e.what(), last_.nyquist, kResolvedGridScalePower));
+  }
   ax_older_ = ax, ay_older_ = ay, dt_older_ = dt_before;
   ++steps_;
   // The prescribed bottom line works on the fluid: the energy balance of the step energies
@@ -302,7 +314,7 @@ Diagnostics SpectralLabelSolver::diagnostics() const {
   const double e = steps_ > 0 ? last_.step_energy - e0_ - bottom_work_ : 0.0;
   v.emplace_back("energy_error", ek0_ > 0 ? e / ek0_ : e);
   v.emplace_back("bottom_work", ek0_ > 0 ? bottom_work_ / ek0_ : bottom_work_);
-  v.emplace_back("jacobian_error", last_.jacobian_error);
+  v.emplace_back("jacobian_constraint_residual", last_.jacobian_error);
   v.emplace_back("jacobian_pointwise_error", last_.jacobian_pointwise);
   v.emplace_back("cauchy_invariant_error", last_.cauchy_error);
   v.emplace_back("cauchy_invariant_drift", last_.cauchy_drift);
@@ -349,12 +361,31 @@ double SpectralLabelSolver::bottom_power() const {
   return power * grid_->length_a() / grid_->na();
 }
 
+double SpectralLabelSolver::node_jacobian_error() const {
+  const SpectralGrid& g = *grid_;
+  const Gerstner& wave = *flow_->wave();
+  const Field xa = g.da_nodes(state_.x).array() + 1.0, xb = g.db_nodes(state_.x);
+  const Field ya = g.da_nodes(state_.y), yb = g.db_nodes(state_.y).array() + 1.0;
+  double worst = 0.0;
+  for (int j = 0; j < g.rows(); ++j) {
+    for (int i = 0; i < g.na(); ++i) {
+      const double jac = xa(j, i) * yb(j, i) - xb(j, i) * ya(j, i);
+      worst = max_or_nan(worst, std::abs(jac - wave.jacobian(g.b(j))));
+    }
+  }
+  return worst;
+}
+
 Metrics SpectralLabelSolver::metrics() const {
   Metrics m;
   m["kinetic_energy"] = last_.kinetic;
   m["velocity_error_l2_native"] = last_.velocity_error;
-  m["jacobian_error_max"] = jacobian_max_;
+  // J where the scheme imposes it (the dealiased product at the collocation rows) against J0: the
+  // Newton tolerance, a residual. J from the node derivatives, as the fields hold it, against the
+  // exact J0(b) at the nodes: the discretisation's error, which the constraint does not bound.
+  m["jacobian_constraint_residual_max"] = jacobian_max_;
   m["jacobian_pointwise_error_max"] = pointwise_max_;
+  m["jacobian_node_error"] = node_jacobian_error();
   m["distortion_max"] = distortion_max_;
   m["energy_drift"] = ek0_ > 0 ? drift_max_ / ek0_ : drift_max_;
   m["bottom_work"] = ek0_ > 0 ? bottom_work_ / ek0_ : bottom_work_;
@@ -492,6 +523,7 @@ void SpectralLabelSolver::save(Checkpoint& c) const {
           std::vector<double>{e0_, ek0_, drift_max_, jacobian_max_, pointwise_max_, cauchy_max_,
                               cauchy_drift_max_, weber_max_, distortion_max_, nyquist_max_,
                               phase_.phase(), phase_.raw(), reference_dt_, bottom_work_});
+  step_->save(c, "lagrangian/spectral/newton");
 }
 
 void SpectralLabelSolver::load(const Checkpoint& c) {
@@ -511,6 +543,7 @@ void SpectralLabelSolver::load(const Checkpoint& c) {
   nyquist_max_ = s[9], reference_dt_ = s[12];
   phase_.restore(c.array("lagrangian/monitor/fit"), s[10], s[11]);
   bottom_work_ = s[13];
+  if (c.has("lagrangian/spectral/newton/scalars")) step_->load(c, "lagrangian/spectral/newton");
   last_ = measure();
 }
 

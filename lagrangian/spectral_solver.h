@@ -27,6 +27,10 @@ struct SpectralSnapshot {
   std::complex<double> surface_mode;
 };
 
+// The grid-scale power (the highest Fourier mode's share of the node velocities' power) up to
+// which the label map counts as resolved: the default of the option grid_scale_limit.
+inline constexpr double kResolvedGridScalePower = 1e-8;
+
 class SpectralLabelSolver : public Solver {
  public:
   explicit SpectralLabelSolver(OptionSchema schema) : schema_(std::move(schema)) {}
@@ -57,6 +61,8 @@ class SpectralLabelSolver : public Solver {
   Field pressure(const Field& x, const Field& y, const Field& ax, const Field& ay) const;
   // The work rate of the prescribed bottom line on the fluid at the last step's start.
   double bottom_power() const;
+  // max |J - J0(b)| over the nodes, J from the node derivatives (as written to the fields).
+  double node_jacobian_error() const;
   // The label (a, b) of the point x, if it lies in the fluid.
   std::optional<std::array<double, 2>> locate(const Vec& x) const;
 
@@ -69,7 +75,7 @@ class SpectralLabelSolver : public Solver {
   Field ax_older_, ay_older_;  // the acceleration one step before state_.ax (pressure)
   double dt_older_ = 0.0;      // the step before the last
   double rho_ = 1000.0, g_ = 9.81, static_dt_ = INFINITY, distortion_limit_ = 50.0;
-  double grid_scale_limit_ = 1e-8;
+  double grid_scale_limit_ = kResolvedGridScalePower;
   double distortion_time_ = NAN;
   long steps_ = 0;
   SpectralSnapshot last_;

@@ -9,7 +9,7 @@ packages=(
   libcli11-dev libfmt-dev nlohmann-json3-dev
   openmpi-bin
   python3-matplotlib python3-numpy python3-h5py
-  clang-format
+  clang-format clang libclang-rt-14-dev
 )
 
 missing=()

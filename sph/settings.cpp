@@ -52,7 +52,7 @@ OptionSchema sph_option_schema() {
       {"h_over_dx",
        K::number,
        1.3,
-       "smoothing length over particle spacing (pairing above 1.5)",
+       "smoothing length over particle spacing (the cubic spline pairs above 1.5)",
        {},
        1.0,
        2.5},
@@ -144,10 +144,13 @@ Settings resolve_settings(const Scene& scene, const Resolution& level) {
   s.dx = particle_spacing(scene, level);
   s.h_over_dx = o.number("h_over_dx");
   s.h = s.h_over_dx * s.dx;
-  if (s.h_over_dx > 1.5) {
+  // Pairing (clumping) is a property of kernels whose Fourier transform goes negative, such as the
+  // cubic B-spline from h/dx of about 1.5; the Wendland kernels are free of it at every h
+  // (Dehnen & Aly 2012, MNRAS 425:1068, linear analysis and tests): the warning is the spline's.
+  if (s.h_over_dx > 1.5 && s.kernel == KernelKind::cubic_spline) {
     s.warnings.push_back(
-        fmt::format("h/dx = {:g} is above 1.5: particles tend to pair "
-                    "(seed notes §11.2.1)",
+        fmt::format("h/dx = {:g} is above 1.5 with the cubic spline: particles tend to pair "
+                    "(seed notes §11.2.1; the Wendland kernels do not pair at any h)",
                     s.h_over_dx));
   }
   s.rho0 = scene.fluid.density;

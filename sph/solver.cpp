@@ -263,6 +263,8 @@ void SphSolver::save(Checkpoint& c) const {
   where.push_back(static_cast<double>(s.splashed_out));
   c.write("sph/lost_where", where);
   c.write("sph/initial_count", s.initial_count);
+  // The work counted so far (neighbours_per_particle): a restarted run's metric covers every step.
+  c.write("sph/profile_work", std::vector<double>{s.profile.pairs, s.profile.targets});
   for (const auto& [name, column] : s.fluid.state_columns()) {
     c.write("sph/fluid/" + name, std::span<const double>(*column));
   }
@@ -285,6 +287,11 @@ void SphSolver::load(const Checkpoint& c) {
     s.splashed_out = std::lround(where.at(7));
   }
   s.initial_count = c.integer("sph/initial_count");
+  if (c.has("sph/profile_work")) {
+    const std::vector<double> work = c.array("sph/profile_work");
+    s.profile.pairs = work.at(0);
+    s.profile.targets = work.at(1);
+  }
   for (const auto& [name, column] : s.fluid.state_columns()) *column = c.array("sph/fluid/" + name);
   s.fluid.resize_work();
   s.restore_cells();

@@ -84,3 +84,31 @@ if(PARALLAX_PYTHON)
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(lagrangian.linear_stability PROPERTIES TIMEOUT 900)
 endif()
+
+# Killed runs (issue 25, scripts/kill-harness.py): every solver on a short scene with many small
+# checkpoints, SIGKILLed at random moments (some inside a checkpoint write) and restarted with
+# --restart until it ends; fields and XDMF readable after each kill, the final summary.json equal
+# to an uninterrupted run's bitwise (wall-clock entries aside). Here three kills per solver on
+# half-length runs (--quick, the seed fixed); the script's default, 30 per solver on the full
+# runs, is the campaign whose figures the issue's note gives.
+if(PARALLAX_PYTHON)
+  add_test(NAME faults.kill_restart
+    COMMAND ${PARALLAX_PYTHON} ${PARALLAX_ROOT}/scripts/kill-harness.py --kills 3 --seed 1 --quick
+            --parallax $<TARGET_FILE:parallax> --work ${CMAKE_BINARY_DIR}/kill-harness
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(faults.kill_restart PROPERTIES TIMEOUT 600)
+endif()
+
+# Fuzzing (issue 25, scripts/fuzz.sh): builds the libFuzzer targets with clang in build-fuzz/ (the
+# scene, checkpoint and reference-table readers only, about a minute on two cores) and runs each
+# for PARALLAX_FUZZ_SECONDS from its seed corpus; fails on any crash, leak, timeout or UB. The
+# 10-minute campaigns are the script's default.
+find_program(PARALLAX_CLANGXX clang++)
+set(PARALLAX_FUZZ_SECONDS 60 CACHE STRING "seconds per target of the fuzz.smoke test")
+if(PARALLAX_CLANGXX)
+  add_test(NAME fuzz.smoke
+    COMMAND ${PARALLAX_ROOT}/scripts/fuzz.sh --seconds ${PARALLAX_FUZZ_SECONDS}
+            fuzz_scene fuzz_checkpoint fuzz_table
+    WORKING_DIRECTORY ${PARALLAX_ROOT})
+  set_tests_properties(fuzz.smoke PROPERTIES TIMEOUT 1200 COST 5000)
+endif()

@@ -2,7 +2,7 @@
 file(GLOB_RECURSE files ${ROOT}/core/*.h ${ROOT}/core/*.cpp ${ROOT}/eulerian/*.h ${ROOT}/eulerian/*.cpp
      ${ROOT}/lagrangian/*.h ${ROOT}/lagrangian/*.cpp ${ROOT}/sph/*.h ${ROOT}/sph/*.cpp
      ${ROOT}/validation/*.h ${ROOT}/validation/*.cpp ${ROOT}/app/*.h ${ROOT}/app/*.cpp
-     ${ROOT}/tests/*.h ${ROOT}/tests/*.cpp)
+     ${ROOT}/tests/*.h ${ROOT}/tests/*.cpp ${ROOT}/fuzz/*.h ${ROOT}/fuzz/*.cpp)
 # One clang-format process for all files; its diagnostics name the files that differ.
 execute_process(COMMAND ${CLANG_FORMAT} --style=file --dry-run --Werror ${files}
                 WORKING_DIRECTORY ${ROOT} RESULT_VARIABLE rc ERROR_VARIABLE diagnostics OUTPUT_QUIET)

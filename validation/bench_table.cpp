@@ -108,6 +108,8 @@ std::string short_name(const std::string& metric) {
       {"density_error_max", "rho max"},
       {"isobar_deviation_max", "isobar max"},
       {"jacobian_pointwise_error_max", "J pt max"},
+      {"jacobian_constraint_residual_max", "J res max"},
+      {"jacobian_node_error", "J node"},
       {"weber_invariant_error_max", "Weber max"},
       {"orbit_radius_error", "orbit r"}};
   if (ends_with(metric, ref_suffix)) {

@@ -69,8 +69,10 @@ Summary run_child(const ChildRun& r) {
   }
   const auto self = std::filesystem::read_symlink("/proc/self/exe");
   const auto log = r.dir.parent_path() / (r.dir.filename().string() + ".log");
+  // Each run into a fresh directory of its own (bench/<scene>/<solver>-L<level>/r<k>, report/runs/
+  // ...): what an earlier bench or report left there goes, so that no stale file is read as new.
+  std::filesystem::remove_all(r.dir);
   std::filesystem::create_directories(r.dir);
-  std::filesystem::remove(r.dir / "summary.json");
   const std::string cmd =
       fmt::format("{}{} {} --quiet > {} 2>&1", r.ranks > 1 ? mpirun_prefix(r.ranks) : "",
                   shell_quote(self.string()), arguments(r), shell_quote(log.string()));

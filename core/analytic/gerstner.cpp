@@ -43,6 +43,12 @@ Vec Gerstner::label_acceleration(double a, double b, double t) const {
   return Vec(omega_ * omega_ * r * std::sin(th), -omega_ * omega_ * r * std::cos(th), 0.0);
 }
 
+double Gerstner::kinetic_energy(double width, double bottom) const {
+  const double s = k_ * amp_, u = omega_ * amp_;
+  const double e2 = -std::expm1(2.0 * k_ * bottom), e4 = -std::expm1(4.0 * k_ * bottom);
+  return 0.5 * rho_ * width * u * u * (e2 / (2.0 * k_) - s * s * e4 / (4.0 * k_));
+}
+
 double Gerstner::jacobian(double b) const {
   const double s = k_ * amp_;
   return 1.0 - s * s * std::exp(2.0 * k_ * b);

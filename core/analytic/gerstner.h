@@ -51,6 +51,10 @@ class Gerstner : public ExactFlow {
   double pressure(const Vec& x, double t) const override;
   bool in_fluid(const Vec& x, double t) const override;
   double surface_elevation(double x, double t) const;
+  // Kinetic energy per unit depth of the labels a in a strip of `width`, b from `bottom` (< 0) to
+  // the surface: (rho/2) width (omega A)^2 [(1 - e^{2kb0})/(2k) - (kA)^2 (1 - e^{4kb0})/(4k)],
+  // the integral of |u|^2 = (omega A e^{kb})^2 over dx dy = J da db. Time-independent.
+  double kinetic_energy(double width, double bottom) const;
   // The Eulerian mean current at depth y below the troughs, averaged over x numerically.
   double mean_current(double y, double t, int samples = 256) const;
 

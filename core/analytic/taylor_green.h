@@ -16,6 +16,7 @@ class TaylorGreen : public ExactFlow {
   // Kinetic energy per unit depth of a box of `area`: rho U^2 area F^2 / 4.
   double kinetic_energy(double area, double t) const;
   double wavenumber() const { return k_; }
+  double peak_speed(double t) const { return u0_ * decay(t); }  // max |u|, U F(t)
   std::string describe() const override {
     return fmt::format(
         "Taylor–Green vortex, U = {:g} m/s, k = {:g} 1/m, decaying as "

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -40,6 +41,8 @@ std::string hdf5_reason() {
   };
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, take_first, &reason);
   H5Eclear2(H5E_DEFAULT);
+  // One line: the file driver's description of a failed write spans two ("time = ...\n, ...").
+  std::replace(reason.begin(), reason.end(), '\n', ' ');
   return reason;
 }
 
@@ -97,12 +100,15 @@ void check_block(const std::filesystem::path& file, const std::string& name, con
 
 }  // namespace
 
-H5File::H5File(const std::filesystem::path& path, Mode mode) : path_(path), parallel_(ranks() > 1) {
+H5File::H5File(const std::filesystem::path& path, Mode mode, hsize_t user_block)
+    : path_(path), parallel_(ranks() > 1) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become exceptions, not stderr noise
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   if (parallel_) H5Pset_fapl_mpio(fapl.get(), world(), MPI_INFO_NULL);
   if (mode == Mode::create) {
-    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
+    Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    if (user_block > 0) check(H5Pset_userblock(fcpl.get(), user_block), path_, "", "user block");
+    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
     if (file_ < 0) fail(path_, "", "cannot create HDF5 file");
   } else {
     file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get());

@@ -17,8 +17,10 @@ namespace parallax {
 class H5File {
  public:
   enum class Mode { create, read };
-  // Throws std::runtime_error naming the file when HDF5 cannot open or create it.
-  H5File(const std::filesystem::path& path, Mode mode);
+  // Throws std::runtime_error naming the file when HDF5 cannot open or create it. A created file
+  // may reserve a user block of `user_block` bytes at its start (a power of two, at least 512),
+  // which HDF5 leaves to the caller: Checkpoint writes its header there.
+  H5File(const std::filesystem::path& path, Mode mode, hsize_t user_block = 0);
   ~H5File();
   H5File(const H5File&) = delete;
   H5File& operator=(const H5File&) = delete;

@@ -14,34 +14,16 @@
 #include <thread>
 
 #include "core/summary.h"
+#include "tests/app/shell.h"
 #include "validation/child_run.h"
 
 namespace parallax {
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string output;
-};
-
-Result shell(const std::string& command) {
-  const std::string cmd = command + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-Result parallax(const std::string& args) {
-  return shell(std::string(PARALLAX_BINARY) + " " + args);
-}
-
-std::string scene(const std::string& name) {
-  return std::string(PARALLAX_SOURCE_DIR) + "/validation/cases/" + name + ".yaml";
-}
+using app_testing::parallax;
+using app_testing::Result;
+using app_testing::scene;
+using app_testing::shell;
 
 std::filesystem::path fresh(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("parallax_cli_" + name);
@@ -147,6 +129,25 @@ TEST(Cli, BadInputExitsOneWithTheFileLineAndKey) {
   EXPECT_EQ(parallax("frobnicate").code, 1);
 }
 
+// Rough edges a new user met (issue 25): a tab in a scene, a directory given as the scene, a
+// negative level: each a one-line error that says what is wrong, exit code 1.
+TEST(Cli, CommonMistakesGetMessagesThatSayWhatIsWrong) {
+  const auto dir = fresh("mistakes");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "tab.yaml") << "name: t\nfluid:\n\tdensity: 1\n";
+  const Result tab = parallax("run " + (dir / "tab.yaml").string() + " --solver exact");
+  EXPECT_EQ(tab.code, 1);
+  EXPECT_NE(tab.output.find("line 3 column 1 holds a tab"), std::string::npos) << tab.output;
+  const Result directory = parallax("info " + dir.string());
+  EXPECT_EQ(directory.code, 1);
+  EXPECT_NE(directory.output.find("is a directory, not a scene file"), std::string::npos)
+      << directory.output;
+  const Result level = parallax("run " + scene("taylor-green-2d") + " --solver exact --level -1");
+  EXPECT_EQ(level.code, 1);
+  EXPECT_NE(level.output.find("a level is an index 0, 1, 2"), std::string::npos) << level.output;
+  EXPECT_EQ(level.output.find("179769313486231570"), std::string::npos) << level.output;
+}
+
 TEST(Cli, ExactRunWritesTheOutputLayout) {
   const auto dir = fresh("exact");
   const Result r =
@@ -179,17 +180,64 @@ TEST(Cli, InterruptedRunKeepsItsWorkAndRestarts) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
   const Summary s = read_summary(dir / "summary.json");
-  EXPECT_EQ(s.status, "failed");
+  EXPECT_EQ(s.status, "interrupted");
   EXPECT_NE(s.message.find("interrupted by signal 15"), std::string::npos) << s.message;
   EXPECT_GT(s.steps, 0);
   EXPECT_TRUE(std::filesystem::exists(dir / "checkpoint.h5"));
   // The restart continues from the checkpoint; stop it again right away to keep the test short.
   const Result again = parallax("run --restart " + dir.string() + " --quiet --stop-after-steps " +
                                 std::to_string(s.steps + 5));
-  EXPECT_EQ(again.code, 2);
+  EXPECT_EQ(again.code, 0);  // a stop that was asked for ends the command well
   const Summary t = read_summary(dir / "summary.json");
+  EXPECT_EQ(t.status, "stopped");
   EXPECT_EQ(t.steps, s.steps + 5);
   EXPECT_NE(t.message.find("stopped after step"), std::string::npos);
+}
+
+// No silent overwrite (issue 25): run refuses a directory that holds a finished run, naming it,
+// and one that holds a checkpoint to continue; --force replaces the old run's files (a stale field
+// file with them); bench starts each run in a fresh directory (what was there goes).
+TEST(Cli, RunRefusesToOverwriteARunUnlessForced) {
+  const auto dir = fresh("overwrite");
+  const std::string run = "run " + scene("taylor-green-2d") + " --solver exact -q --out " +
+                          dir.string() + " --set time.end=0.2";
+  ASSERT_EQ(parallax(run).code, 0);
+  std::ofstream(dir / "fields" / "999999.h5") << "stale";
+  const Result again = parallax(run);
+  EXPECT_EQ(again.code, 1) << again.output;
+  EXPECT_NE(again.output.find(dir.string() + ": the output directory holds a finished run"),
+            std::string::npos)
+      << again.output;
+  EXPECT_NE(again.output.find("--force"), std::string::npos) << again.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "fields" / "999999.h5"));  // refused: nothing touched
+  const Result forced = parallax(run + " --force");
+  EXPECT_EQ(forced.code, 0) << forced.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "fields" / "999999.h5"));
+
+  // A run stopped with its checkpoint (no summary of a finished run): refused too, pointing to
+  // --restart.
+  const auto stopped = fresh("overwrite-stopped");
+  const std::string begin = "run " + scene("taylor-green-2d") + " --solver exact -q --out " +
+                            stopped.string() + " --stop-after-steps 3";
+  ASSERT_EQ(parallax(begin).code, 0);
+  std::filesystem::remove(stopped / "summary.json");
+  const Result over = parallax(begin);
+  EXPECT_EQ(over.code, 1) << over.output;
+  EXPECT_NE(over.output.find("a run that can continue (checkpoint.h5)"), std::string::npos)
+      << over.output;
+  EXPECT_NE(over.output.find("--restart " + stopped.string()), std::string::npos) << over.output;
+
+  const auto bench = fresh("overwrite-bench");
+  const auto leftover = bench / "taylor-green-2d" / "exact-L0" / "r0" / "leftover.txt";
+  std::filesystem::create_directories(leftover.parent_path());
+  std::ofstream(leftover) << "from an earlier bench";
+  const Result b = parallax("bench " + scene("taylor-green-2d") +
+                            " --solvers exact --levels 0 --repeat 1 --no-figures "
+                            "--set time.end=0.05 --out " +
+                            bench.string());
+  EXPECT_EQ(b.code, 0) << b.output;
+  EXPECT_FALSE(std::filesystem::exists(leftover));
+  EXPECT_TRUE(std::filesystem::exists(leftover.parent_path() / "summary.json"));
 }
 
 // bench --ranks N spreads each run of a distributed solver over N ranks through mpirun, and keeps

@@ -399,7 +399,7 @@ TEST(Scene, MissingFileNamesIt) {
     load_scene("/nonexistent/scene.yaml", {}, schemas);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.yaml: cannot read"),
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.yaml: no such scene file"),
               std::string::npos);
   }
 }

@@ -42,7 +42,7 @@ void expect_restart_equals_straight_run(const std::string& name,
   first.stop_after_steps = stop_after;
   auto b = make_solver("eulerian");
   const RunResult part = run(scene, *b, first);
-  ASSERT_EQ(part.summary.status, "failed");
+  ASSERT_EQ(part.summary.status, "stopped");
   EXPECT_EQ(part.summary.steps, stop_after);
   RunOptions second = first;
   second.stop_after_steps.reset();

@@ -56,6 +56,13 @@ Residuals residuals(int n) {
     const Strides at(layout.ghost_faces());
     for_each(layout.ghost_faces(), [&](int i, int j, int k) {
       for (int d = 0; d < 2; ++d) {
+        // Across a bounded axis the ghosted box's last entry of the other component (index n + 1)
+        // lies beyond the ghost cell: it has no position, and the divergence does not read it.
+        const int idx[2] = {i, j};
+        if (idx[1 - d] > layout.axis(1 - d).n()) {
+          a[at.at(i, j, k) * 2 + d] = 0.0;
+          continue;
+        }
         const Vec x = layout.face_point(d, i, j, k);
         a[at.at(i, j, k) * 2 + d] = (x - centre).norm() < radius ? 0.0 : no_slip_field(x)[d];
       }

@@ -67,7 +67,7 @@ scene = os.path.join(root, "validation", "cases", "gerstner-deep.yaml")
 for rows, analysis in (("legendre", "legendre"), ("chebyshev", "gauss")):
     out = os.path.join(work, f"linear-stability-{rows}")
     run = subprocess.run(
-        [parallax, "run", scene, "--solver", "lagrangian", "--level", "1", "-q", "--no-fields",
+        [parallax, "run", scene, "--solver", "lagrangian", "--level", "1", "-q", "--no-fields", "--force",
          "-o", out, "--set", "initial.gerstner.steepness=0.9", "--set",
          "solvers.lagrangian.grid_scale_limit=1", "--set", f"solvers.lagrangian.rows={rows}",
          "--set", "monitor.interval=0.002"],

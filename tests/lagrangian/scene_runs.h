@@ -51,7 +51,7 @@ inline void expect_restart_matches(const Scene& scene, const std::string& name, 
   std::filesystem::remove_all(scratch(name + "-halves"));
   const RunResult whole = run_to(scene, name + "-whole", std::nullopt, false);
   const RunResult first = run_to(scene, name + "-halves", stop, false);
-  EXPECT_EQ(first.summary.status, "failed");  // "stopped after step <stop>"
+  EXPECT_EQ(first.summary.status, "stopped");  // "stopped after step <stop> as asked"
   const RunResult second = run_to(scene, name + "-halves", std::nullopt, true);
   ASSERT_EQ(whole.summary.status, "ok") << whole.summary.message;
   ASSERT_EQ(second.summary.status, "ok") << second.summary.message;

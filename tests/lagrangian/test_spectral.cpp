@@ -122,7 +122,7 @@ TEST(SpectralLabels, GridScaleContentStaysAtTheToleranceInTheLinearLimit) {
     half = std::max(half, e[i]);
   }
   EXPECT_LT(second, 10.0 * first) << first << " -> " << second;
-  EXPECT_LT(m.at("jacobian_error_max"), 1e-11);
+  EXPECT_LT(m.at("jacobian_constraint_residual_max"), 1e-11);
   const Gerstner wave = Gerstner::from_scene(scene);
   const double scale = wave.cauchy_invariant(0.0);
   EXPECT_LT(m.at("cauchy_invariant_drift_max") * scale, 1e-13 * wave.omega());
@@ -140,6 +140,20 @@ TEST(SpectralLabels, GridScaleGrowthStopsTheRunUnstable) {
   EXPECT_NE(runs[0].summary.message.find("grid_scale_limit"), std::string::npos)
       << runs[0].summary.message;
   EXPECT_LT(runs[0].summary.metrics.at("position_error_max"), 0.01);
+}
+
+// With that bound lifted (to watch the instability grow), the map's grid-scale power passes 1e-4
+// and the step's Newton iteration no longer converges (t = 0.7 s at level 0): that is the
+// instability's end, and the run stops unstable, not failed (issue 25), saying so.
+TEST(SpectralLabels, ANewtonFailureOnTheUnresolvedMapIsUnstable) {
+  const Scene scene =
+      load_scene_file(case_file("gerstner-deep"),
+                      {"initial.gerstner.steepness=0.9", "solvers.lagrangian.grid_scale_limit=1"});
+  const auto runs = run_levels(scene, "lagrangian", {0}, scratch("spectral-steep-lifted"));
+  const std::string& m = runs[0].summary.message;
+  EXPECT_EQ(runs[0].summary.status, "unstable") << m;
+  EXPECT_NE(m.find("Newton iteration did not converge"), std::string::npos) << m;
+  EXPECT_NE(m.find("the growth broke the step"), std::string::npos) << m;
 }
 
 // A restart reads the positions, the last step's velocity and accelerations, and the monitors'

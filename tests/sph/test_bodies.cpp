@@ -4,6 +4,7 @@
 // and an inflow too fast for the speed of sound is warned about or refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -148,6 +149,22 @@ TEST(SphBodies, AFluidParticleInsideABodyStopsTheRun) {
   } catch (const SolverUnstable& e) {
     EXPECT_NE(std::string(e.what()).find("crossed into body 'cylinder'"), std::string::npos)
         << e.what();
+  }
+}
+
+// The pairing warning is the cubic spline's: the wave scenes' own h = 2 dx with the Wendland kernel
+// is not warned (Dehnen & Aly 2012: Wendland kernels do not pair), the same h with the spline is.
+TEST(SphSettings, OnlyTheCubicSplineIsWarnedOfPairing) {
+  for (const char* kernel : {"wendland_c2", "wendland_c4", "cubic_spline"}) {
+    SCOPED_TRACE(kernel);
+    const Scene scene = load_scene_file(scene_testing::case_file("gerstner-deep"),
+                                        {std::string("solvers.sph.kernel=") + kernel});
+    const Settings s = resolve_settings(scene, scene.level("sph", 0));
+    EXPECT_EQ(s.h_over_dx, 2.0);
+    const bool warned = std::any_of(s.warnings.begin(), s.warnings.end(), [](const auto& w) {
+      return w.find("tend to pair") != std::string::npos;
+    });
+    EXPECT_EQ(warned, std::string(kernel) == "cubic_spline");
   }
 }
 

@@ -31,7 +31,7 @@ TEST(SphRestart, RestartedRunEqualsUninterruptedOne) {
   const RunResult whole = run_dam_break(root / "whole", std::nullopt, false);
   ASSERT_EQ(whole.summary.status, "ok") << whole.summary.message;
   const RunResult first = run_dam_break(root / "split", whole.summary.steps / 2, false);
-  EXPECT_EQ(first.summary.status, "failed");
+  EXPECT_EQ(first.summary.status, "stopped");
   const RunResult second = run_dam_break(root / "split", std::nullopt, true);
   ASSERT_EQ(second.summary.status, "ok") << second.summary.message;
   EXPECT_EQ(second.summary.steps, whole.summary.steps);

@@ -3,6 +3,8 @@
 // carry history).
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -139,7 +141,8 @@ TEST(RunLoop, RestartEqualsAnUninterruptedRun) {
   first.stop_after_steps = 77;
   Oscillator part;
   const RunResult stopped = run(s, part, first);
-  EXPECT_EQ(stopped.summary.status, "failed");
+  EXPECT_EQ(stopped.summary.status, "stopped");
+  EXPECT_EQ(stopped.exit_code, 0);
   EXPECT_NE(stopped.summary.message.find("stopped after step 77"), std::string::npos);
   EXPECT_NE(stopped.summary.message.find("--restart"), std::string::npos);
 
@@ -171,6 +174,50 @@ TEST(RunLoop, GuardStopsABlowUpAndKeepsTheLastGoodState) {
   EXPECT_LT(c.number("run/time"), r.summary.time);
   const auto state = c.array("test/state");
   EXPECT_LE(0.5 * (state[0] * state[0] + state[1] * state[1]), 50.0 * 0.5);
+}
+
+// output.checkpoint_interval: the checkpoint at t = 0 is the schedule's first event, so the first
+// step is a full one (it once had length zero and the Eulerian solver divided by it), and every
+// later checkpoint falls on its time.
+TEST(RunLoop, CheckpointIntervalTakesNoZeroStep) {
+  const Scene s = scene({"output.checkpoint_interval=0.5"});
+  Oscillator solver;
+  const auto dir = fresh_dir("checkpoint-interval");
+  const RunResult r = run(s, solver, quiet(dir));
+  ASSERT_EQ(r.summary.status, "ok") << r.summary.message;
+  const Checkpoint c = Checkpoint::open(dir / "checkpoint.h5");
+  EXPECT_NEAR(c.number("run/time"), 2.0, 1e-12);
+  // The schedule's events 0, 0.5, 1, 1.5 and the end, each taken once.
+  EXPECT_EQ(c.integer("run/checkpoint_taken"), 5);
+  // Every step has positive length: t strictly increases row to row in monitor.csv, and the end
+  // is sampled once (the final row was once written twice).
+  std::ifstream in(dir / "monitor.csv");
+  std::string line;
+  std::getline(in, line);
+  double previous = -1.0;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    const double t = std::stod(line.substr(0, line.find(',')));
+    EXPECT_GT(t, previous) << "row " << rows;
+    previous = t, ++rows;
+  }
+  EXPECT_NEAR(previous, 2.0, 1e-12);
+  EXPECT_EQ(rows, 41);  // 0, 0.05, ..., 2.0
+}
+
+// A solver that fails inside a step: the message names that step and its interval (the loop's time
+// is the last completed step's; the solver's own reason may speak of the step's end).
+TEST(RunLoop, AStopInsideAStepNamesTheStepAndItsInterval) {
+  const Scene s = scene();
+  Oscillator solver(0.0, true);
+  const RunResult r = run(s, solver, quiet(fresh_dir("failure-interval")));
+  EXPECT_EQ(r.summary.status, "failed");
+  const std::string& m = r.summary.message;
+  EXPECT_NE(
+      m.find(fmt::format("step {} (from t = {:.6g} s to ", r.summary.steps + 1, r.summary.time)),
+      std::string::npos)
+      << m;
+  EXPECT_NE(m.find("not completed"), std::string::npos) << m;
 }
 
 TEST(RunLoop, SolverFailureEndsTheRunAsFailed) {

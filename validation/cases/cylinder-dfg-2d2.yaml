@@ -19,7 +19,9 @@ reference:
 solvers:
   sph:
     levels: [{spacing: 0.005}, {spacing: 0.0025}, {spacing: 0.00125}]
-    quick_levels: 1
+    # Not in the quick report (CI) since issue 25: at D/20 its 8 s cost 320-370 s, the largest
+    # entry of CI, for health checks that 2D-1 at D/20 runs there too; full report only, as 2D-3.
+    quick_levels: 0
     # Against clumping where the wake's pressure is negative: the difference form of the pressure
     # term there (Sun et al. 2018's tensile instability control), not shifting (which moves
     # particles across the shear layers with their velocity) nor a background pressure (whose
@@ -79,8 +81,8 @@ checks:
     kind: residual
     below: 1.0e-10
     about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge
-  # SPH (sph/README.md, "Bodies and open boundaries"): D/20 runs in CI, where the wake sheds
-  # weakly; the targets of issue 21 are D/40's (about 1 h on 2 threads) and D/80's, in the full report
+  # SPH (sph/README.md, "Bodies and open boundaries"): D/20, where the wake sheds weakly, and the
+  # targets of issue 21 at D/40 (about 1 h on 2 threads) and D/80, all in the full report
   - metric: particle_count_imbalance
     solver: sph
     kind: health

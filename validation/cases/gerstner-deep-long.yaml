@@ -31,7 +31,7 @@ checks:
     solver: lagrangian
     below: 1.0e-4
     about: the phase speed over 100 periods (measured 9.9e-6)
-  - metric: jacobian_error_max
+  - metric: jacobian_constraint_residual_max
     solver: lagrangian
     kind: residual
     below: 1.0e-11

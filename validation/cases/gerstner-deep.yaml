@@ -52,7 +52,7 @@ checks:
     solver: lagrangian
     below: 1.0e-4
     about: issue 5 - the surface's first Fourier mode travels at sqrt(g/k) within 1e-4 (measured 1.0e-5 at the default level, dt = 0.002)
-  - metric: jacobian_error_max
+  - metric: jacobian_constraint_residual_max
     solver: lagrangian
     kind: residual
     below: 1.0e-11

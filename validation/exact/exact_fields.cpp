@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/analytic/gerstner.h"
+#include "core/analytic/taylor_green.h"
 #include "core/errors.h"
 #include "core/output.h"
 #include "core/parallel.h"
@@ -21,6 +23,16 @@ Block root_block(const std::array<long, 3>& n) {
 }
 
 }  // namespace
+
+// The box spans whole half-wavelengths pi/k in x and y: then the mean of |u|^2 over it is
+// U^2 F^2 / 2 and TaylorGreen::kinetic_energy is exact.
+bool ExactFields::whole_half_periods(const TaylorGreen& tg) const {
+  for (int a = 0; a < 2; ++a) {
+    const double n = (grid_.hi()[a] - grid_.lo()[a]) * tg.wavenumber() / std::numbers::pi;
+    if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n) || std::round(n) < 1) return false;
+  }
+  return true;
+}
 
 ExactFields::ExactFields(const Scene& scene, const Resolution& level)
     : labels_(scene.initial_as<GerstnerState>() && scene.domain.has(BoundaryKind::free_surface)),
@@ -56,6 +68,17 @@ Diagnostics ExactFields::diagnostics(const ExactFlow& flow, double t) const {
       energy += 0.5 * density_ * u.squaredNorm() * weight;
       umax = std::max(umax, u.norm());
     }
+  }
+  // The closed forms where there are: the cell-centre quadrature above (exact for neither) is 0.4 %
+  // off on a Gerstner wave at 32^2, and samples the peak speed half a cell inside.
+  if (wave) {
+    energy = wave->kinetic_energy(grid_.hi()[0] - grid_.lo()[0], grid_.lo()[1]);
+    umax = wave->omega() * wave->amplitude();  // at the surface b = 0
+  } else if (const auto* tg = dynamic_cast<const TaylorGreen*>(&flow);
+             tg && grid_.dim() == 2 && whole_half_periods(*tg)) {
+    energy =
+        tg->kinetic_energy((grid_.hi()[0] - grid_.lo()[0]) * (grid_.hi()[1] - grid_.lo()[1]), t);
+    umax = tg->peak_speed(t);
   }
   return {energy, {{"max_velocity", umax}}};
 }

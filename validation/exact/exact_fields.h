@@ -9,6 +9,7 @@
 namespace parallax {
 
 class Output;
+class TaylorGreen;
 
 class ExactFields {
  public:
@@ -19,6 +20,7 @@ class ExactFields {
   void write(Output& out, const ExactFlow& flow, double t) const;
 
  private:
+  bool whole_half_periods(const TaylorGreen& tg) const;
   bool labels_ = false;  // a Gerstner wave with its free surface: sample on labels
   CartesianGrid grid_;   // the box, or the label rectangle (a, b)
   double density_ = 1.0;

@@ -21,6 +21,13 @@ class ExactSolver : public Solver {
   std::string_view name() const override { return "exact"; }
 
   Support supports(const Scene& scene) const override {
+    // The closed forms are of the scene's flow without bodies or forcing, in the plane.
+    if (!scene.bodies.empty())
+      return Support::no("the closed-form solutions have no immersed bodies");
+    if (scene.body_force && !scene.initial_as<PoiseuilleState>())
+      return Support::no(
+          "only the Poiseuille start-up is a closed form with a body force (other than gravity)");
+    if (scene.domain.dim != 2) return Support::no("the closed-form solutions here are 2D");
     if (make_exact_flow(scene)) return Support::yes();
     return Support::no(fmt::format("the initial state '{}' has no closed-form solution",
                                    initial_name(scene.initial)));

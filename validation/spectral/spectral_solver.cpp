@@ -330,9 +330,12 @@ class SpectralSolver : public Solver {
   void build_transforms() {
     real_.reset(static_cast<double*>(fftw_malloc(sizeof(double) * points())));
     spec_.reset(static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * modes())));
-    // FFTW's arrays are [slow][fast] = [y][x].
-    forward_ = fftw_plan_dft_r2c_2d(n_[1], n_[0], real_.get(), spec_.get(), FFTW_MEASURE);
-    inverse_ = fftw_plan_dft_c2r_2d(n_[1], n_[0], spec_.get(), real_.get(), FFTW_MEASURE);
+    // FFTW's arrays are [slow][fast] = [y][x]. FFTW_ESTIMATE, not FFTW_MEASURE: a measured plan
+    // depends on the timings of the moment (1 run in 16 on a loaded machine chose another), and
+    // another plan rounds differently, so a restarted run (or a second run) would not reproduce
+    // an uninterrupted one bitwise.
+    forward_ = fftw_plan_dft_r2c_2d(n_[1], n_[0], real_.get(), spec_.get(), FFTW_ESTIMATE);
+    inverse_ = fftw_plan_dft_c2r_2d(n_[1], n_[0], spec_.get(), real_.get(), FFTW_ESTIMATE);
     for (int c = 0; c < dim; ++c) {
       u_[c].assign(modes(), 0.0);
       stage_[c].assign(modes(), 0.0);
