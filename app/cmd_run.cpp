@@ -110,7 +110,8 @@ Command add_run(CLI::App& app) {
   run->add_flag("--quiet,-q", args->quiet, "no header and no progress line");
   run->add_flag("--no-fields", args->no_fields, "do not write field output");
   run->add_option("--stop-after-steps", args->stop_after,
-                  "stop after this many steps as if interrupted (writes a checkpoint)");
+                  "stop after this many steps, with a checkpoint to continue from (status "
+                  "stopped, exit code 0)");
   run->add_option(
          "--sample-grid", args->sample_grid,
          "write samples.csv: the velocity on an N x N grid of the box at every output time "
