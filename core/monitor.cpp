@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/io/text_file.h"
 #include "core/parallel.h"
 
 namespace parallax {
@@ -17,6 +18,12 @@ std::vector<std::string> split(const std::string& line) {
   std::stringstream ss(line);
   for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
   return out;
+}
+
+// One row in shortest round-trip digits: a restart reads the rows back, and metrics computed from
+// them (decay rates, phase speeds) must equal an uninterrupted run's bitwise.
+std::string row_text(const std::vector<double>& row) {
+  return fmt::format("{}\n", fmt::join(row, ","));
 }
 
 }  // namespace
@@ -42,16 +49,9 @@ void MonitorLog::open_for_append() {
   // temporary file renamed over the old one, never in place, since a run killed during an in-place
   // rewrite (the rows reach the disk a buffer at a time) left only the first few kilobytes, and
   // the next restart lost the rows up to its checkpoint for good.
-  std::filesystem::path tmp = path_;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << fmt::format("{}\n", fmt::join(columns_, ","));
-    for (const auto& row : rows_) out << fmt::format("{}\n", fmt::join(row, ","));
-    out.close();
-    if (!out) throw std::runtime_error(fmt::format("{}: cannot write (disk full?)", tmp.string()));
-  }
-  std::filesystem::rename(tmp, path_);
+  std::string text = fmt::format("{}\n", fmt::join(columns_, ","));
+  for (const auto& row : rows_) text += row_text(row);
+  write_atomically(path_, text);
   out_.open(path_, std::ios::app);
   written_ = rows_.size();
 }
@@ -97,9 +97,7 @@ void MonitorLog::flush() {
     open_for_append();
   }
   for (; written_ < rows_.size(); ++written_) {
-    // Shortest round-trip digits: a restart reads these rows back, and metrics computed from them
-    // (decay rates, phase speeds) must equal an uninterrupted run's bitwise.
-    out_ << fmt::format("{}\n", fmt::join(rows_[written_], ","));
+    out_ << row_text(rows_[written_]);
   }
   out_.flush();
   if (!out_) throw std::runtime_error(fmt::format("{}: cannot write (disk full?)", path_.string()));

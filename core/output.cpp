@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/io/h5.h"
+#include "core/io/text_file.h"
 #include "core/parallel.h"
 
 namespace parallax {
@@ -42,18 +43,6 @@ struct EntryInfo {
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GridInfo::Field, name, center, components, dims)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GridInfo, name, kind, dim, nodes, fields)
-
-void write_atomically(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot write");
-  }
-  std::filesystem::rename(tmp, path);  // readers see the old index or the new one, never half
-}
 
 std::vector<hsize_t> structured_dims(const std::array<long, 3>& n, int components) {
   std::vector<hsize_t> d;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/io/text_file.h"
 
 namespace parallax {
 
@@ -56,14 +57,7 @@ void write_summary(const std::filesystem::path& file, const Summary& s) {
   j["errors"] = metrics_json(s.errors);
   j["groups"] = metrics_json(s.groups);
   j["version"] = s.version;
-  const auto tmp = std::filesystem::path(file.string() + ".tmp");
-  {
-    std::ofstream out(tmp);
-    out << j.dump(2) << "\n";
-    out.close();  // the last bytes reach the disk here: a full disk fails here, not before
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot write (disk full?)");
-  }
-  std::filesystem::rename(tmp, file);
+  write_atomically(file, j.dump(2) + "\n");
 }
 
 Summary read_summary(const std::filesystem::path& file) {

@@ -16,32 +16,14 @@
 #include "core/errors.h"
 #include "core/io/h5.h"
 #include "core/parallel.h"
+#include "tests/core/temp_dir.h"
 
 namespace parallax {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A directory of this test's own, the same on every rank.
-class TempDir {
- public:
-  TempDir() {
-    long id = is_root() ? static_cast<long>(::getpid()) : 0;
-    MPI_Bcast(&id, 1, MPI_LONG, 0, world());
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / fmt::format("parallax_fuzz_{}_{}", test->name(), id);
-    if (is_root()) fs::create_directories(path_);
-    MPI_Barrier(world());
-  }
-  ~TempDir() {
-    MPI_Barrier(world());
-    if (is_root()) fs::remove_all(path_);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using core_testing::TempDir;
 
 std::vector<char> bytes_of(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
