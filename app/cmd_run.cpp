@@ -18,7 +18,7 @@ struct RunArgs {
   std::string scene, solver, out, restart;
   int level = 0;
   std::vector<std::string> overrides;
-  bool quiet = false, no_fields = false, force = false;
+  bool quiet = false, no_fields = false, force = false, beyond_bounds = false;
   long stop_after = -1;
   int sample_grid = 0;
   int spectrum = 0;
@@ -43,6 +43,7 @@ int execute(const RunArgs& a) {
                        fmt::format("{}", fmt::join(solver_names(), ", ")) + ")");
     scene = load_scene_file(a.scene, a.overrides);
   }
+  scene.beyond_bounds = a.beyond_bounds;
   auto solver = make_solver(solver_name);
   if (dir.empty()) dir = default_run_dir(scene, solver_name, level);
   RunOptions options;
@@ -107,6 +108,9 @@ Command add_run(CLI::App& app) {
                   "continue the run in this directory from its checkpoint");
   run->add_flag("--force", args->force,
                 "replace a run already in the output directory (refused without it)");
+  run->add_flag("--beyond-bounds", args->beyond_bounds,
+                "take a Courant number or fixed step above the solver's stability bounds instead "
+                "of refusing it (to map where the scheme really breaks; see parallax sweep)");
   run->add_flag("--quiet,-q", args->quiet, "no header and no progress line");
   run->add_flag("--no-fields", args->no_fields, "do not write field output");
   run->add_option("--stop-after-steps", args->stop_after,

@@ -15,5 +15,6 @@ Command add_info(CLI::App& app);
 Command add_bench(CLI::App& app);
 Command add_report(CLI::App& app);
 Command add_spectra(CLI::App& app);
+Command add_sweep(CLI::App& app);
 
 }  // namespace parallax::app

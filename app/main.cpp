@@ -24,7 +24,7 @@ int dispatch(int argc, char** argv) {
   app.set_version_flag("--version", PARALLAX_VERSION);
   std::vector<std::pair<CLI::App*, parallax::app::Command>> commands;
   using namespace parallax::app;
-  for (auto add : {add_run, add_info, add_bench, add_report, add_spectra}) {
+  for (auto add : {add_run, add_info, add_bench, add_report, add_spectra, add_sweep}) {
     const std::size_t before = app.get_subcommands({}).size();
     Command c = add(app);
     commands.emplace_back(app.get_subcommands({})[before], c);

@@ -65,7 +65,9 @@ const std::vector<std::string>& metric_names() {
       // decaying turbulence: the share of the energy lost that viscosity does not account for
       "numerical_dissipation_fraction",
       // the doubly periodic shear layer: its vortices, spurious ones included
-      "vortex_count"};
+      "vortex_count",
+      // the run loop: the largest step over the solver's stable step (above 1 only beyond bounds)
+      "step_over_bound_max"};
   return names;
 }
 

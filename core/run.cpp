@@ -67,6 +67,10 @@ struct LoopState {
   double t = 0.0;
   long step = 0, steps_before = 0;
   double wall_before = 0.0;
+  // The largest step taken over the solver's stable step at that moment (1 at most unless the
+  // scene goes beyond its bounds; a step cut short by an output is below 1): the metric
+  // step_over_bound_max, which a sweep reads as the measured edge in the solver's own units.
+  double step_over_bound_max = 0.0;
   Schedule output, checkpoint, monitor;
 };
 
@@ -84,6 +88,7 @@ void save_checkpoint(const std::filesystem::path& dir, const Scene& scene, const
   c.write("run/checkpoint_taken", s.checkpoint.taken());
   c.write("run/monitor_taken", s.monitor.taken());
   c.write("run/mpi_ranks", static_cast<long>(ranks()));
+  c.write("run/step_over_bound_max", s.step_over_bound_max);
   solver.save(c);
   c.commit();
 }
@@ -95,6 +100,8 @@ void restore_loop(const Checkpoint& c, LoopState& s) {
   s.output.restore(c.integer("run/output_taken"));
   s.checkpoint.restore(c.integer("run/checkpoint_taken"));
   s.monitor.restore(c.integer("run/monitor_taken"));
+  // Written since the sweeps (issue 24); a checkpoint from before restarts the maximum.
+  if (c.has("run/step_over_bound_max")) s.step_over_bound_max = c.number("run/step_over_bound_max");
 }
 
 std::optional<double> fixed_dt(const Scene& scene, const Resolution& level) {
@@ -124,7 +131,7 @@ void check_startable(const Scene& scene, const Solver& solver, int level) {
   }
   const Resolution& resolution = scene.level(std::string(solver.name()), level);
   const Support accepted = solver.accepts(scene, resolution);
-  if (!accepted.ok) {
+  if (!accepted.ok && !scene.beyond_bounds) {
     throw InputError(fmt::format("{}: the {} solver refuses level {}: {}", scene.file,
                                  solver.name(), level, accepted.reason));
   }
@@ -132,7 +139,7 @@ void check_startable(const Scene& scene, const Solver& solver, int level) {
 
 void check_fixed_dt(const Scene& scene, const Solver& solver, const Resolution& level) {
   const auto dt = fixed_dt(scene, level);
-  if (!dt) return;
+  if (!dt || scene.beyond_bounds) return;
   const double bound = solver.stable_dt();
   if (*dt <= bound * (1.0 + 1e-9)) return;
   std::string limits;
@@ -319,7 +326,7 @@ void RunLoop::step_once() {
                     "has blown up)",
                     bound));
   }
-  if (dt_fixed_ && *dt_fixed_ > bound * (1.0 + 1e-6)) {
+  if (dt_fixed_ && *dt_fixed_ > bound * (1.0 + 1e-6) && !scene_.beyond_bounds) {
     throw SolverUnstable(
         fmt::format("the fixed time step {:.4g} s now exceeds the stable step "
                     "{:.4g} s",
@@ -336,6 +343,7 @@ void RunLoop::step_once() {
         state_.step + 1, state_.t, dt, state_.output.next(), state_.checkpoint.next(),
         scene_.time.end));
   }
+  state_.step_over_bound_max = std::max(state_.step_over_bound_max, dt / bound);
   attempt_dt_ = dt;
   solver_.advance(dt);
   attempt_dt_ = 0.0;
@@ -367,6 +375,7 @@ void RunLoop::finish(const std::string& status, const std::string& message, bool
     if (opt_.run_metrics) {
       for (const auto& [k, v] : opt_.run_metrics(scene_, solver_, *log_)) s.metrics[k] = v;
     }
+    if (state_.step > 0) s.metrics["step_over_bound_max"] = state_.step_over_bound_max;
     const double loop_seconds = seconds_since(loop_start_);
     const long steps = state_.step - state_.steps_before;
     if (loop_seconds > 0 && steps > 0) {
@@ -445,7 +454,17 @@ RunResult RunLoop::execute() {
     const bool measured = dynamic_cast<const GuardTripped*>(&e) == nullptr;
     stopped(progress, "unstable", e.what(), measured);
   } catch (const SolverFailure& e) {
-    stopped(progress, "failed", e.what(), false);
+    // A solve that fails on a step taken beyond the solver's bound (--beyond-bounds, a sweep
+    // mapping where the scheme breaks) is how the instability shows there, not a fault: unstable.
+    // Within the bound it stays a failure.
+    if (scene_.beyond_bounds && state_.step_over_bound_max > 1.0 + 1e-6) {
+      stopped(progress, "unstable",
+              fmt::format("{} (beyond the solver's bound: a step {:.3g} times its stable step)",
+                          e.what(), state_.step_over_bound_max),
+              false);
+    } else {
+      stopped(progress, "failed", e.what(), false);
+    }
   } catch (const std::exception& e) {
     // Anything else (a write that failed, a fault of ours): the run ends failed with the reason in
     // its summary, if one can still be written; if not (a full disk), the first error goes up.

@@ -59,6 +59,10 @@ void print_run_header(const Scene& scene, const Solver& solver, const Resolution
   fmt::print("  dimensionless groups:\n{}", describe_groups(scene));
   fmt::print("  terms built:\n{}", describe_terms(scene, solver));
   fmt::print("  stability bounds:\n{}", describe_bounds(scene, solver, level));
+  if (scene.beyond_bounds) {
+    fmt::print(
+        "  beyond bounds: steps above these bounds are taken, not refused (--beyond-bounds)\n");
+  }
   fmt::print("  end time {:g} s; output to {}\n", scene.time.end, dir.string());
   std::fflush(stdout);
 }

@@ -104,7 +104,7 @@ std::optional<Vec> acceleration(const YamlNode& root, const char* key, int dim) 
 
 Scene read_scene(const YamlNode& root, const SolverSchemas& schemas) {
   root.only_keys({"name", "about", "fluid", "gravity", "body_force", "domain", "bodies", "initial",
-                  "time", "output", "monitor", "reference", "checks", "solvers"});
+                  "time", "output", "monitor", "reference", "checks", "sweeps", "solvers"});
   Scene scene;
   scene.name = root.require("name").text();
   scene.about = root.text_or("about", "");
@@ -122,6 +122,7 @@ Scene read_scene(const YamlNode& root, const SolverSchemas& schemas) {
   if (const auto m = root.get("monitor")) scene.monitor = scene_parse::monitor(*m, scene);
   if (const auto r = root.get("reference")) scene.reference = scene_parse::reference(*r);
   if (const auto c = root.get("checks")) scene.checks = scene_parse::checks(*c, schemas);
+  if (const auto w = root.get("sweeps")) scene.sweeps = scene_parse::sweeps(*w, schemas);
   if (const auto s = root.get("solvers")) {
     scene.solvers = scene_parse::solvers(*s, scene.domain, schemas);
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/options.h"
+#include "core/sweep_spec.h"
 #include "core/vec.h"
 
 namespace parallax {
@@ -195,6 +196,9 @@ struct Scene {
   std::string name, about;
   std::string file;  // where it was read from ("" when from text)
   std::string text;  // the resolved YAML (overrides applied): checkpoints keep it
+  // Set by `parallax run --beyond-bounds` (a sweep mapping where a scheme really breaks), never by
+  // the YAML: a Courant number or a fixed step above the solver's bounds is taken, not refused.
+  bool beyond_bounds = false;
   Fluid fluid;
   std::optional<Vec> gravity;     // m/s^2
   std::optional<Vec> body_force;  // m/s^2, a uniform acceleration such as a pressure gradient
@@ -206,6 +210,7 @@ struct Scene {
   MonitorControl monitor;
   Reference reference;
   std::vector<Check> checks;
+  std::vector<SweepSpec> sweeps;  // what `parallax report` maps (its Stability section)
   std::map<std::string, SolverBlock> solvers;
 
   const SolverBlock* solver(const std::string& name) const;

@@ -14,6 +14,7 @@ OutputControl output(const YamlNode& node);
 MonitorControl monitor(const YamlNode& node, const Scene& scene);
 Reference reference(const YamlNode& node);
 std::vector<Check> checks(const YamlNode& node, const SolverSchemas& schemas);
+std::vector<SweepSpec> sweeps(const YamlNode& node, const SolverSchemas& schemas);
 std::map<std::string, SolverBlock> solvers(const YamlNode& node, const Domain& domain,
                                            const SolverSchemas& schemas);
 // Rules that tie keys together (a Gerstner wave needs gravity, periodic sides come in pairs, ...).

@@ -198,6 +198,44 @@ std::vector<Check> checks(const YamlNode& node, const SolverSchemas& schemas) {
   return out;
 }
 
+std::vector<SweepSpec> sweeps(const YamlNode& node, const SolverSchemas& schemas) {
+  std::vector<SweepSpec> out;
+  for (const auto& item : node.elements()) {
+    item.only_keys(
+        {"name", "solver", "level", "vary", "set", "beyond_bounds", "time_limit", "about"});
+    SweepSpec w;
+    w.name = item.require("name").text();
+    for (const auto& other : out) {
+      if (other.name == w.name) item.require("name").fail("a sweep of this name is listed above");
+    }
+    const YamlNode solver = item.require("solver");
+    w.solver = solver_name(solver, solver.text(), schemas);
+    if (const auto l = item.get("level")) w.level = static_cast<int>(l->integer());
+    const YamlNode vary = item.require("vary");
+    for (const auto& [key, values] : vary.entries()) {
+      SweepAxis axis{key, {}};
+      if (values.is_sequence()) {
+        for (const auto& v : values.elements()) axis.values.push_back(v.text());
+        if (axis.values.empty()) values.fail("a swept key needs at least one value");
+      } else {
+        axis.values = sweep_values(values.text(), values.where());
+      }
+      w.axes.push_back(axis);
+    }
+    if (w.axes.empty() || w.axes.size() > 2) {
+      vary.fail("a sweep varies one key or two (a map); give them as key: [values] or 'a:b:n'");
+    }
+    if (const auto set = item.get("set")) {
+      for (const auto& [key, value] : set->entries()) w.set.push_back(key + "=" + value.text());
+    }
+    w.beyond_bounds = item.boolean_or("beyond_bounds", false);
+    if (const auto t = item.get("time_limit")) w.time_limit = t->positive();
+    w.about = item.text_or("about", "");
+    out.push_back(w);
+  }
+  return out;
+}
+
 std::map<std::string, SolverBlock> solvers(const YamlNode& node, const Domain& d,
                                            const SolverSchemas& schemas) {
   std::map<std::string, SolverBlock> out;

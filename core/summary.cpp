@@ -20,19 +20,19 @@ json number(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
+}  // namespace
+
 json metrics_json(const Metrics& m) {
   json out = json::object();
   for (const auto& [k, v] : m) out[k] = number(v);
   return out;
 }
 
-Metrics metrics_from(const json& j) {
+Metrics metrics_from_json(const json& j) {
   Metrics m;
   for (const auto& [k, v] : j.items()) m[k] = v.is_null() ? NAN : v.get<double>();
   return m;
 }
-
-}  // namespace
 
 void write_summary(const std::filesystem::path& file, const Summary& s) {
   json j;
@@ -89,9 +89,9 @@ Summary read_summary(const std::filesystem::path& file) {
   s.mpi_ranks = j.value("mpi_ranks", 1);
   s.status = j.value("status", "");
   s.message = j.value("message", "");
-  s.metrics = metrics_from(j.at("metrics"));
-  s.errors = metrics_from(j.at("errors"));
-  s.groups = metrics_from(j.value("groups", json::object()));
+  s.metrics = metrics_from_json(j.at("metrics"));
+  s.errors = metrics_from_json(j.at("errors"));
+  s.groups = metrics_from_json(j.value("groups", json::object()));
   s.version = j.value("version", "");
   return s;
 }

@@ -4,6 +4,8 @@
 #include <map>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "core/solver.h"
 
 namespace parallax {
@@ -28,6 +30,11 @@ struct Summary {
 void write_summary(const std::filesystem::path& file, const Summary& summary);
 Summary read_summary(const std::filesystem::path& file);
 Metrics reference_errors(const Metrics& metrics, const std::map<std::string, double>& reference);
+
+// Metrics as a JSON object and back: JSON has no NaN or infinity, so a metric that is not finite
+// is written as null and read back as NaN.
+nlohmann::json metrics_json(const Metrics& metrics);
+Metrics metrics_from_json(const nlohmann::json& object);
 
 // Peak resident memory of this process (MB).
 double peak_memory_mb();

@@ -15,6 +15,7 @@
 #include "eulerian/forces.h"
 #include "eulerian/settings.h"
 #include "eulerian/stepper.h"
+#include "eulerian/von_neumann.h"
 
 namespace parallax::eulerian {
 
@@ -125,16 +126,41 @@ class EulerianSolver : public Solver {
 
   std::vector<StabilityBound> bounds(const Scene& scene, const Resolution& level) const override {
     const CartesianGrid grid = make_grid(scene, level, Settings::from(scene_options(scene)));
-    double inverse = 0.0;
+    double inverse = 0.0, widest = 0.0;
     for (int a = 0; a < grid.dim(); ++a) {
       double h = INFINITY;
-      for (int i = 0; i < grid.cells(a); ++i) h = std::min(h, grid.width(a, i));
+      for (int i = 0; i < grid.cells(a); ++i) {
+        h = std::min(h, grid.width(a, i));
+        widest = std::max(widest, grid.width(a, i));
+      }
       inverse += 1.0 / h;
     }
     const double cfl = level.cfl.value_or(scene.time.cfl);
-    return {{"advective CFL", cfl / (velocity_scale(scene) * inverse),
-             fmt::format("CFL / (U sum_a 1/h_a), CFL = {:g}, U = {:g} m/s (viscous term implicit)",
-                         cfl, velocity_scale(scene))}};
+    const double u = velocity_scale(scene);
+    std::vector<StabilityBound> out{
+        {"advective CFL", cfl / (u * inverse),
+         fmt::format("CFL / (U sum_a 1/h_a), CFL = {:g}, U = {:g} m/s (viscous term implicit)", cfl,
+                     u)}};
+    // The strict (every mode, every step) limit of AB2/CN from von Neumann's analysis: below the
+    // target CFL only at large cell Reynolds numbers, where AB2's growth per step is tiny.
+    const double cell_reynolds =
+        scene.fluid.viscous() ? u * widest / *scene.fluid.viscosity : INFINITY;
+    if (scene.fluid.viscous()) {
+      const double limit = ab2_cn_courant_limit(cell_reynolds);
+      out.push_back({"AB2/CN von Neumann", limit / (u * inverse),
+                     fmt::format("C* / (U sum_a 1/h_a), C* = {:.3g} at cell Reynolds U h / nu = "
+                                 "{:.3g} (eulerian/von_neumann.h; above it |G| - 1 ~ C^4 / 4 "
+                                 "per step)",
+                                 limit, cell_reynolds)});
+    }
+    // Where round-off grows e^38 by the end: the edge a run of this length can show (inviscid
+    // too, where the strict limit is zero).
+    const double run = ab2_cn_run_limit(cell_reynolds, scene.time.end * u * inverse);
+    out.push_back({"AB2/CN over the run", run / (u * inverse),
+                   fmt::format("C_T / (U sum_a 1/h_a), C_T {} {:.3g}: round-off grown e^38 by "
+                               "t = {:g} s (eulerian/von_neumann.h)",
+                               run < 4.0 ? "=" : ">=", run, scene.time.end)});
+    return out;
   }
 
   Support accepts(const Scene& scene, const Resolution& level) const override {
@@ -152,7 +178,9 @@ class EulerianSolver : public Solver {
       throw InputError(
           fmt::format("{}: the eulerian solver cannot run it: {}", scene.file, s.reason));
     const Support a = accepts(scene, level);
-    if (!a.ok) throw InputError(fmt::format("{}: {}", scene.file, a.reason));
+    if (!a.ok && !scene.beyond_bounds) {
+      throw InputError(fmt::format("{}: {}", scene.file, a.reason));
+    }
     build(scene, level);
     stepper_->initialise();
     exact_ = has_exact_error(scene) ? make_exact_flow(scene) : nullptr;

@@ -19,7 +19,9 @@
 // imaginary axis, |G| ~ 1 + (lambda dt)^4 / 4, is negligible at the Courant numbers used (0.5)
 // and is held by the viscous damping up to CFL 1; above, it is not (at CFL 1.5 the DFG 2D-2
 // cylinder sheds at 2.3 times its Strouhal number without blowing up): a scene asking for more
-// than CFL 1 is refused.
+// than CFL 1 is refused. The von Neumann analysis of the pair, its strict limit and the one a run
+// of finite length shows, is eulerian/von_neumann.h; both are among the solver's bounds, and
+// `parallax sweep` maps the measured edge (issue 24's note: on Taylor–Green within 9-19 %).
 //
 // Pressure: M phi = -V D u* / dt, M = -V D G, solved until the largest divergence after
 // projection, max h |D u| / U, is below the option `divergence_tolerance` (settings.cpp): CG with

@@ -47,7 +47,7 @@ fuzz_target(fuzz_scene fuzz_scene.cpp
   ${ROOT}/core/scene.cpp ${ROOT}/core/scene_domain.cpp ${ROOT}/core/scene_flow.cpp
   ${ROOT}/core/scene_rules.cpp ${ROOT}/core/scene_solvers.cpp ${ROOT}/core/yaml_reader.cpp
   ${ROOT}/core/units.cpp ${ROOT}/core/units_scene.cpp ${ROOT}/core/options.cpp
-  ${ROOT}/core/metric_names.cpp)
+  ${ROOT}/core/metric_names.cpp ${ROOT}/core/sweep_spec.cpp)
 target_compile_definitions(fuzz_scene PRIVATE
   PARALLAX_FUZZ_SCHEMAS="${CMAKE_CURRENT_SOURCE_DIR}/solver_schemas.json")
 target_link_libraries(fuzz_scene PRIVATE ${yaml} fmt::fmt Eigen3::Eigen

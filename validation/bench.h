@@ -60,6 +60,8 @@ std::map<std::string, double> shared_error_metrics(const Summary& summary);
 // stopped unstable as the scene expects), 2 when any failed (BenchRow::failed).
 int run_bench(const std::vector<std::string>& scene_files, const BenchOptions& options);
 
+// A CSV cell: quoted when it holds a comma, a quote or a newline (newlines become spaces).
+std::string csv_cell(std::string s);
 void write_bench_csv(const std::filesystem::path& file, const std::vector<BenchRow>& rows);
 // The table bench prints, at most 120 columns wide: per scene the runs (solver, level, resolution,
 // wall median and spread, status, time reached, the shared error metrics in %; long names

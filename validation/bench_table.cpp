@@ -31,14 +31,14 @@ std::vector<std::string> union_keys(const std::vector<BenchRow>& rows, Get get) 
   return {keys.begin(), keys.end()};
 }
 
+}  // namespace
+
 std::string csv_cell(std::string s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
   return out + "\"";
 }
-
-}  // namespace
 
 void write_bench_csv(const std::filesystem::path& file, const std::vector<BenchRow>& rows) {
   const auto metrics = union_keys(rows, [](const BenchRow& r) { return r.summary.metrics; });

@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -59,7 +61,7 @@ std::string run_command(const ChildRun& r) {
   return (r.ranks > 1 ? fmt::format("mpirun -n {} ", r.ranks) : "") + "parallax " + arguments(r);
 }
 
-Summary run_child(const ChildRun& r) {
+Summary run_child(const ChildRun& r, int* exit_code) {
   if (ranks() > 1) {
     throw InputError(fmt::format(
         "{}: parallax bench and report start each run as a process of their own and do not run "
@@ -67,17 +69,26 @@ Summary run_child(const ChildRun& r) {
         "N ranks)",
         r.scene_file, ranks()));
   }
-  const auto self = std::filesystem::read_symlink("/proc/self/exe");
+  // This very binary, through /proc/<pid>/exe: a rebuild that replaces the file during a long
+  // sweep or report leaves the runs still to come on the binary that started (the path in
+  // /proc/self/exe then reads "... (deleted)" and would not start at all).
+  const std::filesystem::path self = fmt::format("/proc/{}/exe", getpid());
   const auto log = r.dir.parent_path() / (r.dir.filename().string() + ".log");
   // Each run into a fresh directory of its own (bench/<scene>/<solver>-L<level>/r<k>, report/runs/
   // ...): what an earlier bench or report left there goes, so that no stale file is read as new.
   std::filesystem::remove_all(r.dir);
   std::filesystem::create_directories(r.dir);
+  const std::string limit =
+      r.time_limit > 0.0 ? fmt::format("timeout -k 10 {:.0f} ", std::ceil(r.time_limit)) : "";
   const std::string cmd =
-      fmt::format("{}{} {} --quiet > {} 2>&1", r.ranks > 1 ? mpirun_prefix(r.ranks) : "",
+      fmt::format("{}{}{} {} --quiet > {} 2>&1", limit, r.ranks > 1 ? mpirun_prefix(r.ranks) : "",
                   shell_quote(self.string()), arguments(r), shell_quote(log.string()));
   // The child's own summary.json says how it ended; a missing one is reported below.
-  if (std::system(cmd.c_str()) == -1) throw std::runtime_error("cannot start " + self.string());
+  const int status = std::system(cmd.c_str());
+  if (status == -1) throw std::runtime_error("cannot start " + self.string());
+  if (exit_code) {
+    *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
   if (!std::filesystem::exists(r.dir / "summary.json")) {
     Summary s;
     s.scene_file = r.scene_file, s.solver = r.solver, s.level = r.level;

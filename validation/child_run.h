@@ -16,10 +16,13 @@ struct ChildRun {
   std::vector<std::string> overrides;
   std::vector<std::string> extra;  // further `parallax run` arguments, e.g. "--sample-grid 16"
   int ranks = 1;                   // more than one: started through mpirun
+  double time_limit = 0.0;         // wall seconds after which timeout(1) stops it (0: none)
 };
 
-// The summary the child wrote, or a "failed" summary saying where its log is.
-Summary run_child(const ChildRun& run);
+// The summary the child wrote, or a "failed" summary saying where its log is. `exit_code`, when
+// given, receives the child's exit code (124 when it ran past its time limit, 128 + N when a
+// signal N ended it).
+Summary run_child(const ChildRun& run, int* exit_code = nullptr);
 std::string run_command(const ChildRun& run);  // the command line, as a user would type it
 // "env -u ... mpirun -n N --oversubscribe [--allow-run-as-root] ": the start of a command that runs
 // on N ranks from this process. An MPI singleton's OpenMPI and PMIx variables would make a nested

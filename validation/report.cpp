@@ -151,6 +151,55 @@ void draw_scene_figures(SceneReport& r, const ReportOptions& o) {
   draw_spectra_figure(r, o);
 }
 
+// The scene's sweeps, in a full report: run (or read with --from) into sweeps/<scene>/<name>, their
+// figures copied beside the page as <scene>_<name>_<figure>.png.
+void report_sweeps(SceneReport& r, const ReportOptions& o) {
+  for (const auto& spec : r.scene.sweeps) {
+    if (!o.solvers.empty() &&
+        std::find(o.solvers.begin(), o.solvers.end(), spec.solver) == o.solvers.end()) {
+      continue;
+    }
+    SweepReport w;
+    w.spec = spec;
+    w.dir = (o.from.empty() ? o.out : o.from) / "sweeps" / r.scene.name / spec.name;
+    std::string command =
+        fmt::format("parallax sweep {} --solver {} --level {}", r.file, spec.solver, spec.level);
+    for (const auto& a : spec.axes) {
+      command +=
+          " --vary " + shell_quote(a.key + "=" + fmt::format("{}", fmt::join(a.values, ",")));
+    }
+    for (const auto& s : spec.set) command += " --set " + shell_quote(s);
+    if (spec.beyond_bounds) command += " --beyond-bounds";
+    w.command = command + " --out " + shell_quote(w.dir.string());
+    if (!o.quick) {
+      w.run = true;
+      if (o.from.empty()) {
+        fmt::print("{}: sweep {} ({}) ...\n", r.scene.name, spec.name, spec.solver);
+        std::fflush(stdout);
+        SweepOptions so;
+        so.scene_file = r.file;
+        so.spec = spec;
+        so.out = w.dir;
+        so.fresh = true;
+        so.figures = o.figures;
+        w.points = run_sweep(so).points;
+      } else {
+        w.points = read_sweep_points(w.dir);
+        if (w.points.empty()) r.missing.push_back(w.dir.string());
+      }
+      w.edges = sweep_edges(spec, w.points);
+      for (const char* f : {"stability_map.png", "error_vs_cost.png", "metrics.png"}) {
+        if (!std::filesystem::exists(w.dir / f)) continue;
+        const std::string name = fmt::format("{}_{}_{}", r.scene.name, spec.name, f);
+        std::filesystem::copy_file(w.dir / f, o.out / name,
+                                   std::filesystem::copy_options::overwrite_existing);
+        w.figures.push_back(name);
+      }
+    }
+    r.sweeps.push_back(w);
+  }
+}
+
 SceneReport report_scene(const std::string& file, const ReportOptions& o) {
   SceneReport r{load_scene_file(file), file};
   const auto runs_root = (o.from.empty() ? o.out / "runs" : o.from / "runs") / r.scene.name;
@@ -183,10 +232,16 @@ SceneReport report_scene(const std::string& file, const ReportOptions& o) {
   r.outcomes = judge_checks(r.scene, r.runs, r.plan);
   observe_orders(r);
   draw_scene_figures(r, o);
+  report_sweeps(r, o);
   return r;
 }
 
 }  // namespace
+
+int SweepReport::failures() const {
+  return static_cast<int>(std::count_if(points.begin(), points.end(),
+                                        [](const SweepPoint& p) { return p.status == "failed"; }));
+}
 
 int SceneReport::count(CheckOutcome::Verdict v) const {
   return static_cast<int>(std::count_if(outcomes.begin(), outcomes.end(),
@@ -217,7 +272,7 @@ int run_report(const ReportOptions& o) {
   std::vector<SceneReport> scenes;
   for (const auto& file : scene_files(o)) {
     const Scene scene = load_scene_file(file);
-    if (scene.checks.empty()) continue;
+    if (scene.checks.empty() && scene.sweeps.empty()) continue;
     scenes.push_back(report_scene(file, o));
   }
   write_report_html(o.out / "index.html", scenes, o);
@@ -234,6 +289,15 @@ int run_report(const ReportOptions& o) {
       }
     }
     for (const auto& dir : s.missing) fmt::print("MISSING run {}: no summary.json\n", dir);
+    for (const auto& w : s.sweeps) {
+      for (const auto& p : w.points) {
+        if (p.status == "failed") {
+          fmt::print("FAIL {} / sweep {} point {}: {}\n", s.scene.name, w.spec.name, p.index,
+                     p.reason);
+          ++failed;
+        }
+      }
+    }
     missing += static_cast<int>(s.missing.size());
   }
   for (int k = 0; k <= static_cast<int>(CheckKind::benchmark); ++k) {

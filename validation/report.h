@@ -13,6 +13,7 @@
 
 #include "core/scene.h"
 #include "validation/checks.h"
+#include "validation/sweep.h"
 
 namespace parallax {
 
@@ -34,6 +35,18 @@ struct SpectrumRow {
   double departure = NAN;       // spectrum_departure_wavenumber
 };
 
+// One of a scene's sweeps (`sweeps:`), run by the full report only.
+struct SweepReport {
+  SweepSpec spec;
+  bool run = false;  // false in a quick report: shown as not run
+  std::filesystem::path dir;
+  std::vector<SweepPoint> points;
+  std::vector<SweepEdge> edges;
+  std::vector<std::string> figures;  // file names inside the report folder
+  std::string command;
+  int failures() const;
+};
+
 struct SceneReport {
   Scene scene;
   std::string file;
@@ -46,6 +59,7 @@ struct SceneReport {
   std::vector<std::string> figures;  // file names inside the report folder
   std::string spectrum_reference;    // "spectral L2": what `spectra` compares with
   std::vector<SpectrumRow> spectra;
+  std::vector<SweepReport> sweeps;
   int count(CheckOutcome::Verdict v) const;
   int count(CheckOutcome::Verdict v, CheckKind kind) const;
   // Judged (in the plan) checks of the validation kinds (reference and cross) with verdict v.

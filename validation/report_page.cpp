@@ -303,6 +303,64 @@ std::string turbulence_section(const std::vector<SceneReport>& scenes) {
   return out.empty() ? out : "<h2 id=\"turbulence\">Turbulence</h2>\n" + out;
 }
 
+// The scenes' sweeps: per sweep, its stability map (or metrics against the value), the error
+// against cost, and per row of the map the measured edge (the last value up to which every point
+// ended ok, the first that did not) beside the solver's own bound (the last value it takes without
+// --beyond-bounds), their ratio, and the points that failed.
+std::string stability_section(const std::vector<SceneReport>& scenes) {
+  std::string out;
+  auto value = [](const std::optional<double>& v) {
+    return v ? fmt::format("{:.4g}", *v) : std::string("&ndash;");
+  };
+  for (const auto& r : scenes) {
+    for (const auto& w : r.sweeps) {
+      std::string keys;
+      for (const auto& a : w.spec.axes) keys += (keys.empty() ? "" : " &times; ") + a.key;
+      out += fmt::format("<h3><a href=\"#{0}\">{0}</a>: {1} ({2}, level {3})</h3>\n", r.scene.name,
+                         escape(keys), w.spec.solver, w.spec.level);
+      if (!w.spec.about.empty()) out += "<p>" + escape(w.spec.about) + "</p>\n";
+      out += "<pre>" + escape(w.command) + "</pre>\n";
+      if (!w.run) {
+        out += "<p class=skip>Not run: sweeps run in the full report (parallax report).</p>\n";
+        continue;
+      }
+      int count[4] = {0, 0, 0, 0};
+      const char* names[] = {"ok", "unstable", "refused", "failed"};
+      for (const auto& p : w.points) {
+        for (int i = 0; i < 4; ++i) count[i] += p.status == names[i];
+      }
+      out += fmt::format(
+          "<p>{} points: {} ok, {} unstable, {} refused, <span{}>{} failed</span>.</p>\n",
+          w.points.size(), count[0], count[1], count[2], count[3] ? " class=fail" : "", count[3]);
+      if (!w.edges.empty()) {
+        out += fmt::format(
+            "<table><tr><th>{}</th><th>last ok {}</th><th>first not ok</th><th>solver's bound "
+            "(last taken)</th><th>first refused</th><th>measured / bound</th><th>last ok: step / "
+            "stable step</th></tr>\n",
+            w.spec.axes.size() > 1 ? escape(w.spec.axes[1].key) : "", escape(w.spec.axes[0].key));
+        for (const auto& e : w.edges) {
+          const std::string ratio = e.last_ok && e.last_within_bounds && *e.last_within_bounds > 0
+                                        ? fmt::format("{:.3g}", *e.last_ok / *e.last_within_bounds)
+                                        : std::string("&ndash;");
+          out += fmt::format(
+              "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+              "</tr>\n",
+              escape(e.row), value(e.last_ok), value(e.first_not_ok), value(e.last_within_bounds),
+              value(e.first_beyond_bounds), ratio, value(e.last_ok_step_over_bound));
+        }
+        out += "</table>\n";
+      }
+      for (const auto& p : w.points) {
+        if (p.status == "failed") {
+          out += fmt::format("<p class=fail>point {}: {}</p>\n", p.index, escape(p.reason));
+        }
+      }
+      for (const auto& f : w.figures) out += fmt::format("<img src=\"{0}\" alt=\"{0}\">\n", f);
+    }
+  }
+  return out.empty() ? out : "<h2 id=\"stability\">Stability</h2>\n" + out;
+}
+
 // Per scene and in total, the verdicts of each kind of check (validation: reference and cross).
 std::string totals_table(const std::vector<SceneReport>& scenes) {
   using V = CheckOutcome::Verdict;
@@ -369,7 +427,7 @@ void write_report_html(const std::filesystem::path& file, const std::vector<Scen
       << (python ? "matplotlib, run by " + *python : "none (no Python with matplotlib)")
       << ". Regenerate the whole page with <code>parallax report" << (o.quick ? " --quick" : "")
       << " --out " << escape(o.out.string()) << "</code>.</p>\n"
-      << totals_table(scenes) << turbulence_section(scenes);
+      << totals_table(scenes) << turbulence_section(scenes) << stability_section(scenes);
   for (const auto& r : scenes) out << scene_section(r);
   out << "</body></html>\n";
 }
@@ -391,6 +449,22 @@ void write_report_markdown(const std::filesystem::path& file,
                          c.check.open.empty() ? "" : " [" + c.check.open + "]");
     }
     for (const auto& dir : r.missing) out << fmt::format("- **MISSING** run {}\n", dir);
+    for (const auto& w : r.sweeps) {
+      if (!w.run) continue;
+      for (const auto& e : w.edges) {
+        out << fmt::format(
+            "- sweep {} / {} {}{}: last ok {} = {}, solver's bound {}\n", r.scene.name, w.spec.name,
+            w.spec.axes.size() > 1 ? w.spec.axes[1].key + " = " : "", e.row, w.spec.axes[0].key,
+            e.last_ok ? fmt::format("{:.4g}", *e.last_ok) : "none",
+            e.last_within_bounds ? fmt::format("{:.4g}", *e.last_within_bounds) : "none");
+      }
+      for (const auto& p : w.points) {
+        if (p.status == "failed") {
+          out << fmt::format("- **FAIL** sweep {} / {} point {}: {}\n", r.scene.name, w.spec.name,
+                             p.index, p.reason);
+        }
+      }
+    }
   }
 }
 

@@ -30,3 +30,10 @@ checks:
     kind: residual
     below: 1.0e-10
     about: the divergence after every projection, max h |div u| / |u|max; a residual - the Poisson solve stops at the option divergence_tolerance (1e-11), so the bound, ten times that, fails only when a projection did not converge
+sweeps:
+  - name: dt-viscosity
+    solver: eulerian
+    vary: {time.dt: "0.002:0.032:9:log", fluid.viscosity: "1.0e-2:1.0e-5:4:log"}
+    set: {time.end: 10, output.interval: 5}
+    beyond_bounds: true
+    about: "The fixed step against the Reynolds number U L / nu = 100 to 1e5 (64^2 cells, 10 s from rest): where AB2 convection with Crank–Nicolson viscosity breaks, beside the solver's bounds (the advective CFL 0.5 it aims at and the strict AB2/CN von Neumann limit, eulerian/von_neumann.h)"

@@ -33,3 +33,9 @@ checks:
     kind: health
     below: 0.5
     about: no particle leaves the tank before T = 2.5
+sweeps:
+  - name: dt-sound-speed
+    solver: sph
+    vary: {time.dt: "5.0e-5:1.6e-3:6:log", solvers.sph.sound_speed_factor: [5, 10, 20, 40]}
+    beyond_bounds: true
+    about: "The fixed step against c0 / sqrt(g H) = 5 to 40 (Mach U / c0 about 0.4 to 0.05), spacing 0.02: where the weakly compressible scheme breaks, beside its acoustic bound 0.5 h / (c0 + U)"

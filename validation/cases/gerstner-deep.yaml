@@ -82,3 +82,15 @@ checks:
     against: exact
     below: 4.0e-4
     about: "the label solver's position error after ten periods (6.6e-4 A at dt = 0.002, position_error_max) carried to the velocity, 6.6e-4 omega A at the surface times the RMS weight 0.28 of e^{kb} over the box, is 1.9e-4; measured 1.7e-4, the bound about twice that"
+sweeps:
+  - name: spectral-dt-steepness
+    solver: lagrangian
+    vary: {solvers.lagrangian.levels.0.dt: "0.005:0.16:6:log", initial.gerstner.steepness: "0.1:0.9:9"}
+    beyond_bounds: true
+    about: "The vorticity scheme (17 x 16 labels, ten periods): the step against the steepness kA; above kA = 0.6 the wave's own 2D instability (lagrangian/README.md) stops every run"
+  - name: q2-dt-steepness
+    solver: lagrangian
+    vary: {solvers.lagrangian.levels.0.dt: "2.5e-4:8.0e-3:6:log", initial.gerstner.steepness: "0.1:0.9:9"}
+    set: {solvers.lagrangian.scheme: q2, solvers.lagrangian.levels.0.cells: "[32, 8]"}
+    beyond_bounds: true
+    about: "The Q2 scheme (32 x 8 labels, ten periods): the step against the steepness kA, beside its bounds (label displacement, surface wave, hourglass stiffness)"

@@ -72,3 +72,23 @@ checks:
     against: eulerian
     below: 1.5e-2
     about: "the label solver (16^2 labels) against the Eulerian solver at 128^2 at the output times before the label grid tangles (0, 0.1, 0.2, 0.3 s; the run stops unstable at 0.36 s as the scene expects); guards the measured 7.7e-3 (about half the bound)"
+sweeps:
+  - name: dt-viscosity
+    solver: eulerian
+    vary: {time.dt: "0.010:0.034:13", fluid.viscosity: "1.0e-2:1.0e-5:4:log"}
+    set: {time.end: 10, output.interval: 5}
+    beyond_bounds: true
+    about: "The fixed step against Re = 100 to 1e5 (32^2 cells, 10 s). The vortex's convection is a pure gradient, so round-off alone seeds AB2's growth; the edge is where it reaches the flow's size by the end, the solver's bound 'AB2/CN over the run' (its rate U sum 1/h is twice this vortex's largest sum |u_a|/h, which halves the step it predicts)"
+  - name: sph-h-shifting
+    solver: sph
+    vary: {solvers.sph.h_over_dx: "1.0:2.5:7", solvers.sph.regularity: [none, shifting]}
+    about: "SPH (25^2 particles, Wendland C2, delta-SPH density diffusion 0.1): the smoothing length over the spacing, without and with particle shifting"
+  - name: sph-h-kernel
+    solver: sph
+    vary: {solvers.sph.h_over_dx: "1.0:2.5:7", solvers.sph.kernel: [cubic_spline, wendland_c2, wendland_c4]}
+    about: "SPH (25^2 particles): the smoothing length over the spacing for each kernel; the cubic spline pairs above h/dx = 1.5 (Dehnen & Aly 2012), the Wendland kernels do not"
+  - name: sph-h-delta
+    solver: sph
+    vary: {solvers.sph.h_over_dx: "1.0:2.5:7", solvers.sph.delta: [0, 0.1]}
+    set: {solvers.sph.regularity: none}
+    about: "SPH (25^2 particles, no shifting): the smoothing length over the spacing, without and with delta-SPH density diffusion"
