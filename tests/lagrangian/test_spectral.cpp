@@ -128,7 +128,7 @@ TEST(SpectralLabels, GridScaleContentStaysAtTheToleranceInTheLinearLimit) {
   EXPECT_LT(m.at("cauchy_invariant_drift_max") * scale, 1e-13 * wave.omega());
 }
 
-// At kA = 0.9 Gerstner's wave is linearly unstable (15 1/s converged; lagrangian/README.md, CTest
+// At kA = 0.9 Gerstner's wave is linearly unstable (16.2 1/s converged; lagrangian/README.md, CTest
 // lagrangian.linear_stability): the perturbation grows from the scheme's seed until the highest
 // Fourier mode holds grid-scale power, and the run stops unstable on that bound, with the
 // position error still small, instead of carrying on.

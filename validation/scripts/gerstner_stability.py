@@ -18,7 +18,10 @@ rows between them:
   legendre - the Legendre-Gauss points (default),
   gauss    - the Chebyshev-Gauss points (the label solver's rows).
 A growth rate that both row choices give, converged in na and nb, with an eigenvector whose
-Fourier and Chebyshev coefficients decay, belongs to the continuous equations.
+Fourier and Chebyshev coefficients decay, belongs to the continuous equations. At kA = 0.9, 17
+modes in s are too few for the crest mode: 15.12 1/s on 17 x 48, against 16.14 on 25 x 48 and
+16.229 on 33 x 48, where gerstner_stability_fd.py (finite differences, no shared discretisation)
+converges to 16.228 (lagrangian/README.md).
 
 A Bloch factor e^(i p s) (--bloch P) admits perturbations longer than the wave (subharmonics).
 Usage: gerstner_stability.py [--steepness 0.9 0.6 ...] [--grids 17x32 ...] [--collocation legendre gauss]
