@@ -104,10 +104,8 @@ void read_bounds(const SweepOptions& o, const Scene& scene, SweepPoint& p) {
     }
   }
   if (std::isfinite(smallest)) p.dt_bound = smallest;
-  Scene bounded = scene;
-  bounded.beyond_bounds = false;
-  auto probe = make_solver(o.spec.solver);
-  p.within_bounds = !run_refusal(bounded, *probe, o.spec.level).has_value();
+  // The scene as read (beyond_bounds is never set from YAML): what `parallax run` would refuse.
+  p.within_bounds = !run_refusal(scene, *solver, o.spec.level).has_value();
 }
 
 // How one run of the point ended, as the sweep judges it.
@@ -379,16 +377,15 @@ SweepResult run_sweep(const SweepOptions& o) {
     p.index = static_cast<int>(k);
     p.values = points[k];
     const auto overrides = point_overrides(spec, points[k]);
-    std::optional<Scene> scene;
+    bool loaded = false;
     try {
-      scene = load_scene_file(o.scene_file, overrides);
-      scene->beyond_bounds = spec.beyond_bounds;
-      read_bounds(o, *scene, p);
+      read_bounds(o, load_scene_file(o.scene_file, overrides), p);
+      loaded = true;
     } catch (const InputError& e) {
       p.status = "refused";
       p.reason = e.what();
     }
-    if (scene) {
+    if (loaded) {
       std::vector<double> walls;
       for (int r = 0; r < o.repeat; ++r) {
         ChildRun run;
