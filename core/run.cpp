@@ -152,12 +152,15 @@ void check_fixed_dt(const Scene& scene, const Solver& solver, const Resolution& 
                   scene.file, *dt, solver.name(), bound, limits));
 }
 
-std::optional<std::string> run_refusal(const Scene& scene, Solver& solver, int level) {
+std::optional<std::string> run_refusal(const Scene& scene, Solver& solver, int level,
+                                       double* stable_dt) {
+  if (stable_dt) *stable_dt = NAN;
   try {
     check_startable(scene, solver, level);
     const Resolution& resolution = scene.level(std::string(solver.name()), level);
     if (!fixed_dt(scene, resolution)) return std::nullopt;
     solver.start(scene, resolution);
+    if (stable_dt) *stable_dt = solver.stable_dt();
     check_fixed_dt(scene, solver, resolution);
   } catch (const InputError& e) {
     return std::string(e.what());

@@ -57,7 +57,10 @@ void check_fixed_dt(const Scene& scene, const Solver& solver, const Resolution& 
 
 // The message `parallax run` would refuse the level with, or nothing when it would step: the same
 // two checks, the solver started (which may itself refuse) only when the level has a fixed step.
-std::optional<std::string> run_refusal(const Scene& scene, Solver& solver, int level);
+// `stable_dt`, when given, receives the started solver's stable step, the one a fixed step is
+// checked against (NaN when the solver was not started).
+std::optional<std::string> run_refusal(const Scene& scene, Solver& solver, int level,
+                                       double* stable_dt = nullptr);
 
 // Reads the scene text, solver name and level stored in a run directory's checkpoint, so that
 // `parallax run --restart DIR` can rebuild them. `overrides` apply to the stored scene.

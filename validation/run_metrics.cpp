@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include "core/analytic/exact_flow.h"
@@ -63,6 +64,27 @@ void gerstner_gauges(const Scene& s, const MonitorLog& log, Metrics& m) {
   }
   m["surface_elevation_error"] = worst / wave.amplitude();
   m["phase_speed_error"] = period_error;
+}
+
+void gerstner_linear_instability(const Scene& s, double time, Metrics& m) {
+  const auto* w = s.initial_as<GerstnerState>();
+  if (!w) return;
+  const Gerstner wave = Gerstner::from_scene(s);
+  const double two_pi = 2.0 * std::numbers::pi;
+  const double kh = wave.k() * s.domain.length(1);
+  const bool one_wave = std::abs(s.domain.length(0) / w->wavelength - 1.0) < 1e-9;
+  const bool analysed_depth =
+      std::abs(kh / two_pi - 1.0) < 1e-9 && s.domain.side(Side::bottom).kind == BoundaryKind::exact;
+  const Table t = read_table(reference_dir() / "gerstner_linear_stability_2d.csv");
+  const auto ka = t.column("steepness"), ratio = t.column("rate_over_omega");
+  const auto depth_dependent = t.column("depth_dependent");
+  for (std::size_t i = 0; i < ka.size(); ++i) {
+    if (std::abs(ka[i] - w->steepness) > 1e-9 || !one_wave) continue;
+    if (depth_dependent[i] != 0.0 ? !analysed_depth : kh < two_pi * (1.0 - 1e-9)) continue;
+    const double rate = ratio[i] * wave.omega();
+    m["linear_instability_rate"] = rate;
+    m["linear_instability_efolds"] = rate * time;
+  }
 }
 
 void dam_break_front(const Scene& s, const MonitorLog& log, Metrics& m) {
@@ -293,6 +315,7 @@ Metrics run_metrics(const Scene& s, const Solver& solver, const MonitorLog& log)
   }
   if (s.initial_as<TaylorGreenState>() && s.fluid.viscous()) taylor_green_decay(s, solver, log, m);
   if (s.initial_as<GerstnerState>() && !exact) gerstner_gauges(s, log, m);
+  if (!exact) gerstner_linear_instability(s, solver.time(), m);
   dam_break_front(s, log, m);
   if (s.initial_as<TurbulenceState>()) turbulence_dissipation(s, log, m);
   if (s.initial_as<ShearLayerState>()) {

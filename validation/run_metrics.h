@@ -30,6 +30,14 @@ double crossing_period(const std::vector<double>& t, const std::vector<double>& 
 // surface_elevation_error and phase_speed_error from the monitored gauges (NaN when a gauge is
 // missing, holds NaN or crosses its mean fewer than twice).
 void gerstner_gauges(const Scene& scene, const MonitorLog& log, Metrics& m);
+// Gerstner's wave's own 2D instability at the scene's steepness, from the linear stability
+// analysis tabulated in validation/reference/gerstner_linear_stability_2d.csv:
+// linear_instability_rate (1/s) and linear_instability_efolds (that rate times the time the run
+// reached: how far a perturbation the scheme seeded has grown). Only where the table holds: the
+// steepness one of its rows, one wavelength in the box (perturbations periodic with the wave), and
+// for the depth-dependent rows a depth of one wavelength over the bottom label line on the exact
+// orbits; nothing otherwise (no interpolation between rows of different modes).
+void gerstner_linear_instability(const Scene& scene, double time, Metrics& m);
 // The doubly periodic shear layer's vortices: the connected regions (8 neighbours, across the
 // periodic sides) where the Okubo–Weiss parameter W = s_n^2 + s_s^2 - w^2 (strain squared minus
 // vorticity squared) is below -fraction of its most negative value: rotation-dominated cores,

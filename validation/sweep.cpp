@@ -105,7 +105,7 @@ void read_bounds(const SweepOptions& o, const Scene& scene, SweepPoint& p) {
   }
   if (std::isfinite(smallest)) p.dt_bound = smallest;
   // The scene as read (beyond_bounds is never set from YAML): what `parallax run` would refuse.
-  p.within_bounds = !run_refusal(scene, *solver, o.spec.level).has_value();
+  p.within_bounds = !run_refusal(scene, *solver, o.spec.level, &p.stable_dt).has_value();
 }
 
 // How one run of the point ended, as the sweep judges it.
@@ -198,6 +198,7 @@ json point_json(const SweepPoint& p) {
           {"dt_bound", number_or_null(p.dt_bound)},
           {"bound", p.bound},
           {"within_bounds", p.within_bounds},
+          {"stable_dt", number_or_null(p.stable_dt)},
           {"bounds", metrics_json(p.bounds)},
           {"metrics", metrics_json(p.metrics)},
           {"errors", metrics_json(p.errors)}};
@@ -217,6 +218,7 @@ SweepPoint point_of(const json& j) {
   p.dt_bound = number_of(j.at("dt_bound"));
   p.bound = j.at("bound").get<std::string>();
   p.within_bounds = j.at("within_bounds").get<bool>();
+  if (j.contains("stable_dt")) p.stable_dt = number_of(j.at("stable_dt"));
   p.bounds = metrics_from_json(j.at("bounds"));
   p.metrics = metrics_from_json(j.at("metrics"));
   p.errors = metrics_from_json(j.at("errors"));
@@ -239,8 +241,8 @@ void write_sweep_csv(const std::filesystem::path& file, const SweepSpec& spec,
   std::ostringstream out;
   out << "index";
   for (const auto& a : spec.axes) out << "," << csv_cell(a.key);
-  out << ",status,reason,time_s,end_time_s,steps,runs,wall_median_s,dt_bound_s,within_bounds,"
-         "bound";
+  out << ",status,reason,time_s,end_time_s,steps,runs,wall_median_s,dt_bound_s,stable_dt_s,"
+         "within_bounds,bound";
   for (const auto& b : bounds) out << ",bound:" << csv_cell(b);
   for (const auto& m : metrics) out << ",metric:" << m;
   for (const auto& e : errors) out << ",error:" << e;
@@ -248,9 +250,10 @@ void write_sweep_csv(const std::filesystem::path& file, const SweepSpec& spec,
   for (const auto& p : points) {
     out << p.index;
     for (const auto& v : p.values) out << "," << csv_cell(v);
-    out << fmt::format(",{},{},{},{},{},{},{},{},{},{}", p.status, csv_cell(p.reason), cell(p.time),
-                       cell(p.end_time), p.steps, p.runs, cell(p.wall_seconds), cell(p.dt_bound),
-                       p.within_bounds ? 1 : 0, csv_cell(p.bound));
+    out << fmt::format(",{},{},{},{},{},{},{},{},{},{},{}", p.status, csv_cell(p.reason),
+                       cell(p.time), cell(p.end_time), p.steps, p.runs, cell(p.wall_seconds),
+                       cell(p.dt_bound), cell(p.stable_dt), p.within_bounds ? 1 : 0,
+                       csv_cell(p.bound));
     for (const auto& b : bounds) out << "," << (p.bounds.count(b) ? cell(p.bounds.at(b)) : "");
     // A metric the run did not report stays empty; one it reported as NaN reads "nan".
     for (const auto& m : metrics) out << "," << (p.metrics.count(m) ? cell(p.metrics.at(m)) : "");

@@ -44,6 +44,10 @@ struct SweepPoint {
   std::string bound;          // its name and formula
   Metrics bounds;             // every bound's step by name (s)
   bool within_bounds = true;  // the run would be taken without beyond_bounds
+  // The step a fixed dt is checked against: the solver's stable step at the start (its bounds
+  // times the level's cfl, and whatever the solver adds, e.g. the label grid's distortion); NaN
+  // when the level's step is adaptive or the solver could not start.
+  double stable_dt = NAN;
   Metrics metrics, errors;
 };
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <cmath>
 
 #include <chrono>
 #include <filesystem>
@@ -115,6 +116,12 @@ TEST(Sweep, MapsOkUnstableAndRefusedPointsAndResumesAfterAKill) {
     }
     if (row.at("status") == "ok") {
       EXPECT_NE(row.at("metric:kinetic_energy"), "");
+    }
+    if (row.at("fluid.viscosity") == "0.01") {
+      // The refusal follows the recorded stable step: a point is within bounds when its step is.
+      const double dt = std::stod(row.at("time.dt")), stable = std::stod(row.at("stable_dt_s"));
+      ASSERT_TRUE(std::isfinite(stable)) << row.at("stable_dt_s");
+      EXPECT_EQ(row.at("within_bounds"), dt <= stable ? "1" : "0") << dt << " " << stable;
     }
     if (row.at("time.dt") == "0.05" && row.at("status") == "unstable") {
       EXPECT_LT(std::stod(row.at("time_s")), 3.5);

@@ -57,6 +57,44 @@ TEST(RunMetrics, GaugeWithOneCrossingGivesNanPhaseSpeedError) {
   EXPECT_LT(exact.at("surface_elevation_error"), 1e-12);
 }
 
+TEST(RunMetrics, GerstnerInstabilityOnlyWhereTheAnalysisHolds) {
+  Scene s = case_scene("gerstner-deep");
+  const Gerstner wave = Gerstner::from_scene(s);
+  auto& w = std::get<GerstnerState>(s.initial);
+  w.steepness = 0.9;
+  Metrics m;
+  gerstner_linear_instability(s, 0.5, m);
+  // The finite-difference analysis on 96 x 96 (lagrangian/README.md): 16.2276 1/s at kA = 0.9.
+  ASSERT_TRUE(m.count("linear_instability_rate"));
+  EXPECT_NEAR(m.at("linear_instability_rate"), 16.2276, 1e-3);
+  EXPECT_NEAR(m.at("linear_instability_efolds"), 0.5 * m.at("linear_instability_rate"), 1e-12);
+  EXPECT_NEAR(m.at("linear_instability_rate") / wave.omega(), 2.0669, 1e-4);
+  // A steepness between rows: nothing (the rows are different modes, not a curve).
+  w.steepness = 0.85;
+  Metrics between;
+  gerstner_linear_instability(s, 0.5, between);
+  EXPECT_FALSE(between.count("linear_instability_rate"));
+  // kA = 0.3 is the bottom line's mode: known only at the analysed depth.
+  w.steepness = 0.3;
+  Metrics analysed;
+  gerstner_linear_instability(s, 1.0, analysed);
+  EXPECT_TRUE(analysed.count("linear_instability_rate"));
+  Scene deeper = s;
+  deeper.domain.lo[1] = -2.0;
+  Metrics deep;
+  gerstner_linear_instability(deeper, 1.0, deep);
+  EXPECT_FALSE(deep.count("linear_instability_rate"));
+  // The crest mode does not depend on the depth; two wavelengths in the box admit subharmonics.
+  std::get<GerstnerState>(deeper.initial).steepness = 0.9;
+  Metrics deep_crest;
+  gerstner_linear_instability(deeper, 1.0, deep_crest);
+  EXPECT_TRUE(deep_crest.count("linear_instability_rate"));
+  deeper.domain.hi[0] = 2.0;
+  Metrics two_waves;
+  gerstner_linear_instability(deeper, 1.0, two_waves);
+  EXPECT_FALSE(two_waves.count("linear_instability_rate"));
+}
+
 TEST(RunMetrics, FrontRecordShorterThanTheReferenceIsNotFinite) {
   const Scene s = case_scene("dam-break-2d");
   // Stops at T = t sqrt(2 g / L) = 0.89, short of the reference's T = 2.5.

@@ -87,10 +87,10 @@ sweeps:
     solver: lagrangian
     vary: {solvers.lagrangian.levels.0.dt: "0.005:0.16:6:log", initial.gerstner.steepness: "0.1:0.9:9"}
     beyond_bounds: true
-    about: "The vorticity scheme (17 x 16 labels, ten periods): the step against the steepness kA; above kA = 0.6 the wave's own 2D instability (lagrangian/README.md) stops every run"
+    about: "The vorticity scheme (17 x 16 labels, ten periods): the step against the steepness kA; above kA = 0.6 the wave's own 2D instability (lagrangian/README.md) stops every run, after the few e-folds of its linear growth rate that the side panel shows"
   - name: q2-dt-steepness
     solver: lagrangian
     vary: {solvers.lagrangian.levels.0.dt: "2.5e-4:8.0e-3:6:log", initial.gerstner.steepness: "0.1:0.9:9"}
     set: {solvers.lagrangian.scheme: q2, solvers.lagrangian.levels.0.cells: "[32, 8]"}
     beyond_bounds: true
-    about: "The Q2 scheme (32 x 8 labels, ten periods): the step against the steepness kA, beside its bounds (label displacement, surface wave, hourglass stiffness)"
+    about: "The Q2 scheme (32 x 8 labels, ten periods): the step against the steepness kA, beside its bounds (label displacement, surface wave, hourglass stiffness) and its stable step (the smallest bound times the cfl over the root of the initial grid distortion); its own surface instability stops it, most runs within a fraction of an e-fold of the wave's (side panel)"

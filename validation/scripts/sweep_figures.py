@@ -2,9 +2,11 @@
 """Figures of a Parallax sweep, from sweep.csv (validation/sweep.h).
 
 - Two keys: stability_map.png. Each point coloured by how it ended (ok, unstable, refused, failed),
-  its shade the fraction of the end time the run lasted; the solver's own bound (the points it takes
-  without --beyond-bounds) drawn as a line between the last point within it and the first beyond it,
-  so that the measured edge stands beside the predicted one. Axes are log where the values are
+  its shade the fraction of the end time the run lasted; where the solver starts refusing drawn
+  (with a swept step, its stable step; otherwise a line between the last point it takes and the
+  first it would refuse) and, with a swept step, each of its bounds, so that the measured edge
+  stands beside the predicted one. With Gerstner's wave, a panel of its own instability from the
+  linear stability analysis (rate, and e-folds over the run). Axes are log where the values are
   geometrically spaced.
 - error_vs_cost.png: per error metric, each point that ended ok against its wall time, one series
   per value of the second key, each with its Pareto front (no other point of the series both
@@ -25,7 +27,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 STATUS_COLOURS = {"ok": "tab:green", "unstable": "tab:orange", "refused": "tab:gray",
                   "failed": "tab:red"}
 FIXED = ["index", "status", "reason", "time_s", "end_time_s", "steps", "runs", "wall_median_s",
-         "dt_bound_s", "within_bounds", "bound"]
+         "dt_bound_s", "stable_dt_s", "within_bounds", "bound"]
 
 
 def number(text):
@@ -53,18 +55,24 @@ def lasted(row):
     return max(0.35, min(1.0, t / end))
 
 
-def stability_map(rows, keys, out):
-    xk, yk = keys
-    fig, ax = plt.subplots(figsize=(7, 5))
-    for status, colour in STATUS_COLOURS.items():
-        sel = [r for r in rows if r["status"] == status]
-        if not sel:
-            continue
-        for i, r in enumerate(sel):
-            ax.scatter(number(r[xk]), number(r[yk]), s=90, color=colour, alpha=lasted(r),
-                       edgecolors="black", linewidths=0.5,
-                       label=f"{status} ({len(sel)})" if i == 0 else None, zorder=3)
-    # The solver's own bound: between the last point it takes and the first it would refuse.
+def is_step(key):
+    return key == "time.dt" or key.endswith(".dt")
+
+
+RATE, EFOLDS = "metric:linear_instability_rate", "metric:linear_instability_efolds"
+
+
+def refusal_edge(ax, rows, xk, yk):
+    """Where the solver starts refusing along each row. With a swept step and the recorded stable
+    step (stable_dt_s, the step a fixed dt is checked against), that step itself; otherwise a
+    dashed line between the last point the solver takes and the first it would refuse."""
+    if is_step(xk) and "stable_dt_s" in rows[0]:
+        pts = sorted(set((number(r[yk]), number(r["stable_dt_s"])) for r in rows
+                         if math.isfinite(number(r["stable_dt_s"]))))
+        if pts:
+            ax.plot([p[1] for p in pts], [p[0] for p in pts], "k-", lw=2, zorder=2,
+                    label="stable step (refused above without --beyond-bounds)")
+            return
     edge_x, edge_y = [], []
     for y in sorted(set(number(r[yk]) for r in rows)):
         line = sorted((r for r in rows if number(r[yk]) == y), key=lambda r: number(r[xk]))
@@ -81,8 +89,58 @@ def stability_map(rows, keys, out):
     if edge_x:
         ax.plot(edge_x, edge_y, "k--", lw=1.5, label="refused beyond (without --beyond-bounds)",
                 zorder=2)
+
+
+def instability_panel(ax, rows, yk):
+    """Gerstner's wave: the growth rate of its own instability from the linear stability analysis
+    (metric linear_instability_rate), as e-folds: over the whole run (the bar), and reached when
+    each run stopped (orange) or ended (green). A run the wave's instability stops has grown its
+    seed (the step's own error, larger at larger steps) by a few e-folds to a grid-scale
+    departure; one stopped at a small fraction of an e-fold was stopped by its step."""
+    for y in sorted(set(number(r[yk]) for r in rows)):
+        line = [r for r in rows if number(r[yk]) == y]
+        rated = [number(r.get(RATE)) for r in line if math.isfinite(number(r.get(RATE)))]
+        if not rated:
+            continue
+        rate = rated[0]  # the analysis' rate at this steepness (a run stopped by the guard has none)
+        full = max(rate * number(r["end_time_s"]) for r in line)
+        ax.plot([1e-4, max(full, 1e-4)], [y, y], "-", color="0.6", lw=5, alpha=0.5, zorder=1)
+        ax.annotate(f"{rate:.3g} 1/s", (max(full, 1e-4), y), fontsize=7, xytext=(4, -3),
+                    textcoords="offset points")
+        for r in line:
+            reached = number(r.get(EFOLDS))
+            if not math.isfinite(reached):
+                reached = rate * number(r["time_s"])
+            if r["status"] in STATUS_COLOURS and math.isfinite(reached) and reached > 0:
+                ax.scatter(max(reached, 1e-4), y, s=30, color=STATUS_COLOURS[r["status"]],
+                           edgecolors="black", linewidths=0.4, zorder=3)
+    ax.set_xscale("log")
+    ax.set_xlim(1e-4, None)
+    ax.set_xlabel("e-folds of the linear instability (rate x time)")
+    ax.set_title("linear stability analysis: rate, and\ne-folds over the run (bar) and at the end (dots)",
+                 fontsize=8)
+    ax.grid(True, which="both", alpha=0.3)
+
+
+def stability_map(rows, keys, out):
+    xk, yk = keys
+    rated = RATE in rows[0] and any(math.isfinite(number(r[RATE])) for r in rows)
+    if rated:
+        fig, (ax, side) = plt.subplots(1, 2, figsize=(11, 5), sharey=True,
+                                       gridspec_kw={"width_ratios": [2, 1]})
+    else:
+        fig, ax = plt.subplots(figsize=(7, 5))
+    for status, colour in STATUS_COLOURS.items():
+        sel = [r for r in rows if r["status"] == status]
+        if not sel:
+            continue
+        for i, r in enumerate(sel):
+            ax.scatter(number(r[xk]), number(r[yk]), s=90, color=colour, alpha=lasted(r),
+                       edgecolors="black", linewidths=0.5,
+                       label=f"{status} ({len(sel)})" if i == 0 else None, zorder=3)
+    refusal_edge(ax, rows, xk, yk)
     # A swept time step: each of the solver's bounds is a step, drawn where it lies on each row.
-    if xk == "time.dt":
+    if is_step(xk):
         styles = iter(["-", ":", "-.", (0, (5, 1)), (0, (1, 3))])
         for c in [c for c in rows[0].keys() if c.startswith("bound:")]:
             pts = sorted(set((number(r[yk]), number(r[c])) for r in rows
@@ -100,7 +158,9 @@ def stability_map(rows, keys, out):
     ax.set_ylabel(yk)
     ax.set_title("stability map (shade: fraction of the end time reached)")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
+    if rated:
+        instability_panel(side, rows, yk)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "stability_map.png"), dpi=110)
     plt.close(fig)
