@@ -71,6 +71,29 @@ DmHandle create_dmda(int dim, const std::array<DMBoundaryType, 3>& bt, DMDAStenc
 
 }  // namespace
 
+int halvings(PetscInt n) {
+  int q = 0;
+  while (n % 2 == 0 && n >= 8) n /= 2, ++q;
+  return q;
+}
+
+// PETSc's own split (n / parts, the remainder spread) leaves odd counts after a level or two; the
+// hierarchy stops there, and its coarsest grid, solved densely, holds 4 or 16 times the cells (DFG
+// 2D-2 at D/32 on 2 ranks: 38 x 18 instead of 19 x 9, the pressure solve 1.5 times slower than on
+// one rank).
+std::vector<PetscInt> coarsenable_counts(PetscInt n, PetscInt parts, int depth) {
+  for (int q = depth; q >= 1; --q) {
+    const PetscInt block = PetscInt{1} << q, blocks = n / block;
+    if (n % block != 0 || blocks < parts) continue;
+    const PetscInt most = blocks / parts + (blocks % parts ? 1 : 0);
+    if (static_cast<double>(most * parts) > 1.1 * static_cast<double>(blocks)) continue;
+    std::vector<PetscInt> counts(static_cast<std::size_t>(parts), blocks / parts * block);
+    for (PetscInt r = 0; r < blocks % parts; ++r) counts[static_cast<std::size_t>(r)] += block;
+    return counts;
+  }
+  return {};
+}
+
 int Axis::cell(double x) const {
   int lo = 0, hi = n_;  // faces lo .. hi bracket x
   while (hi - lo > 1) {
@@ -114,6 +137,20 @@ Layout::Layout(const CartesianGrid& grid, const Domain& domain,
     for (int a = 0; a < dim_; ++a) dec.ranks[a] = 1;
     dec.ranks[dim_ - 1] = ranks();
     dec.counts[dim_ - 1] = slab_counts;
+  } else if (ranks() > 1) {
+    // PETSc's process grid, with ownership ranges that keep the multigrid hierarchy as deep as
+    // on one rank (the depth every axis allows, the smallest of them).
+    DmHandle probe = create_dmda(dim_, bt, DMDA_STENCIL_STAR, n, dec, 1);
+    PX_PETSC(DMSetUp(probe));
+    PetscInt m[3];
+    PX_PETSC(DMDAGetInfo(probe, nullptr, nullptr, nullptr, nullptr, &m[0], &m[1], &m[2], nullptr,
+                         nullptr, nullptr, nullptr, nullptr, nullptr));
+    int depth = 64;
+    for (int a = 0; a < dim_; ++a) depth = std::min(depth, halvings(n[a]));
+    for (int a = 0; a < dim_; ++a) {
+      dec.ranks[a] = m[a];
+      if (m[a] > 1) dec.counts[a] = coarsenable_counts(n[a], m[a], depth);
+    }
   }
   cells_ = create_dmda(dim_, bt, DMDA_STENCIL_STAR, n, dec, 1);
   PX_PETSC(DMSetUp(cells_));

@@ -74,6 +74,14 @@ class Axis {
   std::vector<double> width_, centre_, face_, spacing_;
 };
 
+// How many times the multigrid hierarchy (multigrid.cpp) halves an axis of n cells on one rank:
+// while the level's count is even and at least 8.
+int halvings(PetscInt n);
+// Ownership ranges along an axis of n cells over `parts` ranks that keep the hierarchy `depth`
+// levels deep, as on one rank: every count a multiple of 2^q, q = depth or the largest below it
+// that keeps the largest rank within 10 % of the mean. Empty when no q >= 1 does (PETSc decides).
+std::vector<PetscInt> coarsenable_counts(PetscInt n, PetscInt parts, int depth);
+
 class Layout {
  public:
   // `slab_counts`, when given, fixes the cells each rank owns along the last axis (one rank across

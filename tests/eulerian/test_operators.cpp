@@ -3,11 +3,14 @@
 // with walls, outflow and periodic sides.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/parallel.h"
 #include "eulerian/advection.h"
 #include "eulerian/diagnostics.h"
+#include "eulerian/layout.h"
 #include "eulerian/projection.h"
 #include "eulerian/viscous.h"
 #include "tests/eulerian/fixtures.h"
@@ -252,6 +255,33 @@ TEST(EulerianOperators, MultigridIterationsDoNotGrowWithTheGrid) {
     }
     EXPECT_LE(its.back(), its.front() + 2);
   }
+}
+
+// Ownership ranges for several ranks keep the multigrid hierarchy as deep as on one rank: DFG 2D-2
+// at D/32 (304 x 144 cells) is split 160 + 144 along x (multiples of 2^4, 19 x 9 coarsest cells
+// on either rank count), where PETSc's 152 + 152 stops at 38 x 18.
+TEST(EulerianLayout, OwnershipKeepsTheMultigridDepth) {
+  EXPECT_EQ(halvings(304), 4);  // 304, 152, 76, 38 halve; 19 is odd
+  EXPECT_EQ(halvings(144), 4);  // ... 18 halves to 9
+  EXPECT_EQ(halvings(12), 1);   // 6 is below 8
+  EXPECT_EQ(halvings(7), 0);
+  EXPECT_EQ(coarsenable_counts(304, 2, 4), (std::vector<PetscInt>{160, 144}));
+  // 144 = 9 x 16 over 2 ranks would be 80 + 64 (11 % above the mean): one level less, 72 + 72.
+  EXPECT_EQ(coarsenable_counts(144, 2, 4), (std::vector<PetscInt>{72, 72}));
+  for (const PetscInt n : {64, 96, 128, 304, 1024}) {
+    for (const PetscInt parts : {2, 3, 4}) {
+      const int depth = halvings(n);
+      const auto counts = coarsenable_counts(n, parts, depth);
+      ASSERT_EQ(counts.size(), static_cast<std::size_t>(parts)) << n << " over " << parts;
+      PetscInt sum = 0, most = 0;
+      for (const PetscInt c : counts) sum += c, most = std::max(most, c);
+      EXPECT_EQ(sum, n);
+      EXPECT_LE(static_cast<double>(most * parts), 1.1 * static_cast<double>(n)) << n;
+      EXPECT_EQ(counts.back() % 2, 0) << n << " over " << parts;
+    }
+  }
+  // Too few cells to give each rank a block of two: PETSc decides.
+  EXPECT_TRUE(coarsenable_counts(9, 4, 0).empty());
 }
 
 TEST(EulerianOperators, ConvectionConservesKineticEnergy) {
