@@ -158,11 +158,12 @@ def stability_map(rows, keys, out):
     ax.set_ylabel(yk)
     ax.set_title("stability map (shade: fraction of the end time reached)")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
+    # Below the map, where it hides no point.
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False)
     if rated:
         instability_panel(side, rows, yk)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "stability_map.png"), dpi=110)
+    fig.savefig(os.path.join(out, "stability_map.png"), dpi=110, bbox_inches="tight")
     plt.close(fig)
 
 
