@@ -73,7 +73,7 @@ DmHandle create_dmda(int dim, const std::array<DMBoundaryType, 3>& bt, DMDAStenc
 
 int halvings(PetscInt n) {
   int q = 0;
-  while (n % 2 == 0 && n >= 8) n /= 2, ++q;
+  while (halvable(n)) n /= 2, ++q;
   return q;
 }
 

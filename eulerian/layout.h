@@ -74,8 +74,11 @@ class Axis {
   std::vector<double> width_, centre_, face_, spacing_;
 };
 
-// How many times the multigrid hierarchy (multigrid.cpp) halves an axis of n cells on one rank:
-// while the level's count is even and at least 8.
+// The multigrid hierarchy's rule (multigrid.cpp) for an axis of n cells: halved while n is even
+// and at least 8. halvings: how many times that halves it on one rank.
+inline bool halvable(PetscInt n) {
+  return n % 2 == 0 && n >= 8;
+}
 int halvings(PetscInt n);
 // Ownership ranges along an axis of n cells over `parts` ranks that keep the hierarchy `depth`
 // levels deep, as on one rank: every count a multiple of 2^q, q = depth or the largest below it

@@ -28,7 +28,7 @@ GridInfo info(DM dm) {
 // Halving keeps at least 4 cells per axis and every rank's range whole.
 bool can_halve(const GridInfo& g) {
   for (int a = 0; a < g.dim; ++a) {
-    if (g.n[a] % 2 != 0 || g.n[a] < 8) return false;
+    if (!halvable(g.n[a])) return false;
     for (PetscInt c : g.counts[a]) {
       if (c % 2 != 0) return false;
     }

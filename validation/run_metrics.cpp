@@ -68,18 +68,18 @@ void gerstner_gauges(const Scene& s, const MonitorLog& log, Metrics& m) {
 
 void gerstner_linear_instability(const Scene& s, double time, Metrics& m) {
   const auto* w = s.initial_as<GerstnerState>();
-  if (!w) return;
+  // More than one wavelength in the box admits subharmonics, which the analysis does not hold.
+  if (!w || std::abs(s.domain.length(0) / w->wavelength - 1.0) > 1e-9) return;
   const Gerstner wave = Gerstner::from_scene(s);
   const double two_pi = 2.0 * std::numbers::pi;
   const double kh = wave.k() * s.domain.length(1);
-  const bool one_wave = std::abs(s.domain.length(0) / w->wavelength - 1.0) < 1e-9;
   const bool analysed_depth =
       std::abs(kh / two_pi - 1.0) < 1e-9 && s.domain.side(Side::bottom).kind == BoundaryKind::exact;
   const Table t = read_table(reference_dir() / "gerstner_linear_stability_2d.csv");
   const auto ka = t.column("steepness"), ratio = t.column("rate_over_omega");
   const auto depth_dependent = t.column("depth_dependent");
   for (std::size_t i = 0; i < ka.size(); ++i) {
-    if (std::abs(ka[i] - w->steepness) > 1e-9 || !one_wave) continue;
+    if (std::abs(ka[i] - w->steepness) > 1e-9) continue;
     if (depth_dependent[i] != 0.0 ? !analysed_depth : kh < two_pi * (1.0 - 1e-9)) continue;
     const double rate = ratio[i] * wave.omega();
     m["linear_instability_rate"] = rate;

@@ -41,6 +41,17 @@ SCENE = os.path.join(ROOT, "validation", "cases", "gerstner-deep.yaml")
 HEADER = 512  # the checkpoint's user block (core/checkpoint.cpp)
 
 
+def analysis_rates(g=9.81):
+    """The linear stability analysis' growth rate (1/s) by steepness, for this scene's wave (1 m,
+    one wavelength deep), from validation/reference/gerstner_linear_stability_2d.csv."""
+    omega = math.sqrt(g * 2 * math.pi)
+    with open(os.path.join(ROOT, "validation", "reference",
+                           "gerstner_linear_stability_2d.csv")) as fh:
+        rows = csv.DictReader(line for line in fh if not line.startswith("#"))
+        return {round(float(r["steepness"]), 6): float(r["rate_over_omega"]) * omega
+                for r in rows}
+
+
 def run_args(parallax, ka, na, nb, dt, periods):
     return [parallax, "run", SCENE, "--solver", "lagrangian", "-q", "--no-fields",
             "--set", f"initial.gerstner.steepness={ka}",
@@ -157,14 +168,14 @@ def main():
     ap.add_argument("--method", choices=["renormalised", "fit"], default="renormalised")
     ap.add_argument("--periods", type=float, default=10, help="fit: run length (wave periods)")
     ap.add_argument("--start", type=float, help="renormalised: first segment's start (s); "
-                    "default 4.5 / rate-scale, into the linear regime")
+                    "default 8 e-folds of the analysis' rate, into the linear regime")
     ap.add_argument("--segment", type=float, help="renormalised: segment length (s); default "
                     "2.4 e-folds of the analysis' rate")
     ap.add_argument("--segments", type=int, default=6)
     ap.add_argument("--amp", type=float, default=1e-5, help="departure rescaled to this (in A)")
     ap.add_argument("--json")
     a = ap.parse_args()
-    analysis = {0.7: 2.41243, 0.8: 5.83695, 0.9: 16.2276}  # gerstner_stability_fd.py, 96 x 96
+    analysis = analysis_rates()
     os.makedirs(a.work, exist_ok=True)
     results = []
     for ka in a.steepness:
@@ -175,7 +186,7 @@ def main():
                     rate, how = fit_rate(a.parallax, a.work, ka, na, nb, dt, a.periods)
                     rates = [rate]
                 else:
-                    lam = analysis.get(round(ka, 2))
+                    lam = analysis.get(round(ka, 6))
                     if lam is None and (a.start is None or a.segment is None):
                         sys.exit(f"kA {ka}: give --start and --segment (no analysis rate here)")
                     start = a.start if a.start is not None else 8.0 / lam

@@ -26,8 +26,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 STATUS_COLOURS = {"ok": "tab:green", "unstable": "tab:orange", "refused": "tab:gray",
                   "failed": "tab:red"}
-FIXED = ["index", "status", "reason", "time_s", "end_time_s", "steps", "runs", "wall_median_s",
-         "dt_bound_s", "stable_dt_s", "within_bounds", "bound"]
 
 
 def number(text):
