@@ -61,6 +61,14 @@ int execute(const RunArgs& a) {
     samples = std::make_unique<CrossSamples>(scene, a.sample_grid);
     options.on_output = [&](const Solver& s, double t) { samples->record(s, t); };
   }
+  options.snapshot_times = scene.monitor.spectrum_times;
+  options.on_snapshot = [&](const Solver& s, double t) {
+    const int n = a.spectrum > 0 ? a.spectrum : spectrum_grid(scene, s);
+    const auto csv = dir / spectrum_file(t);
+    const ParsevalCheck parseval = write_spectrum(csv, energy_spectrum(scene, s, n), t);
+    if (is_root() && !parseval.ok)
+      fmt::print(stderr, "warning: {}: {}\n", csv.string(), parseval.message);
+  };
   install_signal_handlers();
   const RunResult result = run(scene, *solver, options);
   if (samples) samples->write(result.dir);

@@ -1,4 +1,5 @@
-// parallax spectra RUN...: the kinetic-energy spectra of runs made with --spectrum, overlaid.
+// parallax spectra RUN... [--time T]: the kinetic-energy spectra of runs made with --spectrum (or
+// at a time of the scene's monitor.spectrum_times), overlaid.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "core/summary.h"
 #include "validation/figures.h"
 #include "validation/reference_data.h"
+#include "validation/spectrum.h"
 
 namespace parallax::app {
 
@@ -38,12 +40,18 @@ std::string parseval_line(const std::filesystem::path& csv) {
   return "Parseval: not recorded (a spectrum.csv written before the run-time check)";
 }
 
-int execute(const std::vector<std::string>& runs, const std::string& out) {
-  std::vector<std::string> args = {out};
+int execute(const std::vector<std::string>& runs, const std::string& out, double time) {
+  const std::string file = std::isnan(time) ? std::string("spectrum.csv") : spectrum_file(time);
+  std::vector<std::string> args = {out, "--file", file};
   for (const auto& run : runs) {
-    const auto csv = std::filesystem::path(run) / "spectrum.csv";
+    const auto csv = std::filesystem::path(run) / file;
     if (!std::filesystem::exists(csv)) {
-      throw InputError(fmt::format("{}: no spectrum.csv (make the run with --spectrum N)", run));
+      throw InputError(
+          std::isnan(time)
+              ? fmt::format("{}: no spectrum.csv (make the run with --spectrum N)", run)
+              : fmt::format("{}: no {} (the scene's monitor.spectrum_times did not "
+                            "hold t = {:g})",
+                            run, file, time));
     }
     const Summary s = read_summary(std::filesystem::path(run) / "summary.json");
     const Table t = read_table(csv);
@@ -52,8 +60,8 @@ int execute(const std::vector<std::string>& runs, const std::string& out) {
     fmt::print(
         "{:<40} {} level {} at t = {:.4g} s: energy {:.5g} m^2/s^2 in {} shells (k > 0), slope "
         "{:.2f}\n  {}\n",
-        run, s.solver, s.level, s.time, total, t.rows.size(), spectral_slope(t),
-        parseval_line(csv));
+        run, s.solver, s.level, std::isnan(time) ? s.time : time, total, t.rows.size(),
+        spectral_slope(t), parseval_line(csv));
     args.push_back(run);
   }
   return draw_figures("spectra_figure.py", args) ? 0 : 2;
@@ -64,11 +72,17 @@ int execute(const std::vector<std::string>& runs, const std::string& out) {
 Command add_spectra(CLI::App& app) {
   auto runs = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>("spectra.png");
+  auto time = std::make_shared<double>(NAN);
   CLI::App* spectra = app.add_subcommand(
       "spectra", "Overlay the kinetic-energy spectra E(k) of runs made with --spectrum N");
   spectra->add_option("runs", *runs, "run directories")->required();
   spectra->add_option("--out", *out, "figure file (default spectra.png)");
-  return [runs, out] { return execute(*runs, *out); };
+  spectra
+      ->add_option("--time", *time,
+                   "the spectra taken at this time (monitor.spectrum_times) instead of the "
+                   "final state's")
+      ->check(CLI::PositiveNumber);
+  return [runs, out, time] { return execute(*runs, *out, *time); };
 }
 
 }  // namespace parallax::app

@@ -1,6 +1,8 @@
 #include "core/metric_names.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 namespace parallax {
 
@@ -64,6 +66,10 @@ const std::vector<std::string>& metric_names() {
       "spectrum_departure_wavenumber",
       // decaying turbulence: the share of the energy lost that viscosity does not account for
       "numerical_dissipation_fraction",
+      // the 3D Taylor–Green vortex at Re = 1600 against the DNS (validation/dissipation.h)
+      "dissipation_peak", "dissipation_peak_time", "dissipation_peak_error",
+      "dissipation_peak_time_error", "dissipation_error_max", "energy_error_max",
+      "enstrophy_error_laminar", "kinetic_energy_at_t5", "numerical_dissipation_at_peak",
       // the doubly periodic shear layer: its vortices, spurious ones included
       "vortex_count",
       // the run loop: the largest step over the solver's stable step (above 1 only beyond bounds)
@@ -71,9 +77,27 @@ const std::vector<std::string>& metric_names() {
   return names;
 }
 
+std::pair<std::string, double> split_spectrum_time(const std::string& name) {
+  for (const char* base : {"spectrum_error", "spectrum_departure_wavenumber"}) {
+    const std::string prefix = std::string(base) + "_t";
+    if (!name.starts_with(prefix) || name.size() == prefix.size()) continue;
+    const std::string time = name.substr(prefix.size());
+    std::size_t used = 0;
+    double t = NAN;
+    try {
+      t = std::stod(time, &used);
+    } catch (const std::exception&) {
+      continue;
+    }
+    if (used == time.size() && t > 0.0 && std::isfinite(t)) return {base, t};
+  }
+  return {name, NAN};
+}
+
 bool is_metric_name(const std::string& name) {
   const auto& names = metric_names();
-  return std::find(names.begin(), names.end(), name) != names.end();
+  const std::string base = split_spectrum_time(name).first;
+  return std::find(names.begin(), names.end(), base) != names.end();
 }
 
 }  // namespace parallax

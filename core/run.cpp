@@ -214,7 +214,8 @@ class RunLoop {
   Clock::time_point start_ = Clock::now(), loop_start_ = Clock::now(),
                     last_checkpoint_ = Clock::now();
   double last_dt_ = 0.0;
-  double attempt_dt_ = 0.0;  // the step being taken, while the solver takes it
+  double attempt_dt_ = 0.0;          // the step being taken, while the solver takes it
+  std::size_t snapshots_taken_ = 0;  // of opt_.snapshot_times
   bool stopped_ = false;
   RunResult result_;
 };
@@ -249,6 +250,11 @@ void RunLoop::begin() {
     const Checkpoint c = Checkpoint::open(dir_ / "checkpoint.h5");
     restore_loop(c, state_);
     solver_.load(c);
+  }
+  // A restart has taken the snapshots up to its checkpoint (taken before it in the same step).
+  while (snapshots_taken_ < opt_.snapshot_times.size() &&
+         opt_.snapshot_times[snapshots_taken_] <= state_.t * (1.0 + 1e-10)) {
+    ++snapshots_taken_;
   }
   if (opt_.write_fields) fields_ = std::make_unique<FieldSeries>(dir_, opt_.restart, state_.t);
   log_ = std::make_unique<MonitorLog>(dir_ / "monitor.csv", opt_.restart, state_.t);
@@ -294,6 +300,12 @@ void RunLoop::claim_directory() {
   MPI_Barrier(world());  // every rank has looked before rank 0 removes
   if (is_root()) {
     for (const char* name : run_files) std::filesystem::remove_all(dir_ / name);
+    // The spectra at the scene's times (spectrum_t<T>.csv).
+    for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
+      const std::string name = entry.path().filename().string();
+      if (name.starts_with("spectrum_t") && name.ends_with(".csv"))
+        std::filesystem::remove(entry.path());
+    }
   }
   MPI_Barrier(world());
 }
@@ -337,6 +349,9 @@ void RunLoop::step_once() {
   }
   double event = std::min(state_.output.next(), scene_.time.end);
   if (scene_.output.checkpoint_interval) event = std::min(event, state_.checkpoint.next());
+  if (snapshots_taken_ < opt_.snapshot_times.size()) {
+    event = std::min(event, opt_.snapshot_times[snapshots_taken_]);
+  }
   const double dt = step_to_event(state_.t, dt_fixed_.value_or(bound), event);
   if (!(dt > 0.0) || !std::isfinite(dt)) {
     // An event behind the clock or not taken: a fault of this loop, never a step to take.
@@ -422,6 +437,11 @@ RunResult RunLoop::execute() {
       progress.update(state_.step, state_.t, last_dt_);
       sample(false);
       if (state_.output.due(state_.t)) write_fields();
+      while (snapshots_taken_ < opt_.snapshot_times.size() &&
+             state_.t >= opt_.snapshot_times[snapshots_taken_] * (1.0 - 1e-10)) {
+        if (opt_.on_snapshot) opt_.on_snapshot(solver_, state_.t);
+        ++snapshots_taken_;
+      }
       const bool scheduled = scene_.output.checkpoint_interval && state_.checkpoint.due(state_.t);
       if (scheduled) state_.checkpoint.take();
       const bool halt =

@@ -34,6 +34,10 @@ struct RunOptions {
   // Called at every output time (t = 0, each output interval, the end), fields written or not:
   // bench samples every solver on one probe grid at the same times through it.
   std::function<void(const Solver&, double t)> on_output;
+  // Called when the run reaches each of these times (increasing), which the steps land on
+  // exactly; a restart calls it only for the times after its checkpoint.
+  std::vector<double> snapshot_times;
+  std::function<void(const Solver&, double t)> on_snapshot;
 };
 
 struct RunResult {

@@ -27,6 +27,7 @@ double fluid_height(const Scene& s) {
 
 double velocity_scale(const Scene& s) {
   if (const auto* tg = s.initial_as<TaylorGreenState>()) return tg->velocity;
+  if (const auto* tg = s.initial_as<TaylorGreen3DState>()) return tg->velocity;
   if (const auto* t = s.initial_as<TurbulenceState>()) return std::sqrt(2.0 * t->energy);
   if (const auto* l = s.initial_as<ShearLayerState>()) return l->velocity;
   if (const auto* w = s.initial_as<GerstnerState>()) {
@@ -45,6 +46,9 @@ double velocity_scale(const Scene& s) {
 
 double length_scale(const Scene& s) {
   if (const auto* tg = s.initial_as<TaylorGreenState>()) return tg->wavelength;
+  // Brachet's L = 1 / k, so that Re = U L / nu is the 1600 of the standard case.
+  if (const auto* tg = s.initial_as<TaylorGreen3DState>())
+    return tg->wavelength / (2.0 * std::numbers::pi);
   if (const auto* t = s.initial_as<TurbulenceState>())
     return 2.0 * std::numbers::pi / t->peak_wavenumber;
   if (s.initial_as<ShearLayerState>()) return s.domain.length(0);

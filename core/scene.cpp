@@ -34,8 +34,9 @@ const char* check_kind_name(CheckKind kind) {
 }
 
 const char* initial_name(const InitialState& s) {
-  static const char* names[] = {"rest",        "taylor_green", "gerstner",   "poiseuille",
-                                "hydrostatic", "column",       "turbulence", "shear_layer"};
+  static const char* names[] = {"rest",       "taylor_green", "gerstner",
+                                "poiseuille", "hydrostatic",  "column",
+                                "turbulence", "shear_layer",  "taylor_green_3d"};
   return names[s.index()];
 }
 

@@ -98,8 +98,16 @@ struct ShearLayerState {       // the doubly periodic shear layer (core/analytic
   double velocity = 1.0;       // U
 };
 
-using InitialState = std::variant<RestState, TaylorGreenState, GerstnerState, PoiseuilleState,
-                                  HydrostaticState, ColumnState, TurbulenceState, ShearLayerState>;
+// Brachet's three-dimensional Taylor–Green vortex (core/analytic/taylor_green.h): u = U sin kx cos
+// ky cos kz, v = -U cos kx sin ky cos kz, w = 0; no exact solution, it transitions to turbulence.
+struct TaylorGreen3DState {
+  double velocity = 1.0;    // U
+  double wavelength = 1.0;  // 2 pi / k, the box side by default
+};
+
+using InitialState =
+    std::variant<RestState, TaylorGreenState, GerstnerState, PoiseuilleState, HydrostaticState,
+                 ColumnState, TurbulenceState, ShearLayerState, TaylorGreen3DState>;
 const char* initial_name(const InitialState& s);
 
 struct TimeControl {
@@ -136,6 +144,9 @@ struct MonitorControl {
   // The final state's kinetic-energy spectrum on an n x n sample grid (spectrum.csv), written by
   // every run of the validation layer; 0: none (validation/spectrum.h).
   int spectrum = 0;
+  // Times (s) at which the spectrum is also taken, each landed on exactly by the steps
+  // (spectrum_t<T>.csv): the spectra of a decaying flow at its dissipation peak, say.
+  std::vector<double> spectrum_times;
 };
 
 struct Reference {

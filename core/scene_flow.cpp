@@ -32,7 +32,7 @@ double tiling_wavelength(const YamlNode& node, const Domain& d, int axes) {
 InitialState initial(const YamlNode& node, const Domain& d) {
   const std::vector<std::string> kinds = {"rest",       "taylor_green", "gerstner",
                                           "poiseuille", "hydrostatic",  "column",
-                                          "turbulence", "shear_layer"};
+                                          "turbulence", "shear_layer",  "taylor_green_3d"};
   const std::string kind = node.single_key(kinds, "initial state");
   if (node.is_scalar()) {
     if (kind == "rest") return RestState{};
@@ -48,6 +48,10 @@ InitialState initial(const YamlNode& node, const Domain& d) {
   if (kind == "taylor_green") {
     p.only_keys({"velocity", "wavelength"});
     return TaylorGreenState{p.require("velocity").positive(), tiling_wavelength(p, d, 2)};
+  }
+  if (kind == "taylor_green_3d") {
+    p.only_keys({"velocity", "wavelength"});
+    return TaylorGreen3DState{p.require("velocity").positive(), tiling_wavelength(p, d, d.dim)};
   }
   if (kind == "gerstner") {
     p.only_keys({"steepness", "wavelength"});
@@ -161,7 +165,8 @@ OutputControl output(const YamlNode& node) {
 }
 
 MonitorControl monitor(const YamlNode& node, const Scene& scene) {
-  node.only_keys({"interval", "probes", "gauges", "forces", "statistics_from", "spectrum"});
+  node.only_keys(
+      {"interval", "probes", "gauges", "forces", "statistics_from", "spectrum", "spectrum_times"});
   MonitorControl m;
   const Domain& d = scene.domain;
   if (node.has("interval")) m.interval = node.require("interval").positive();
@@ -180,6 +185,24 @@ MonitorControl monitor(const YamlNode& node, const Scene& scene) {
     const long v = n.integer();
     if (v < 8 || v > 4096) n.fail("'monitor.spectrum' is a sample grid of 8 to 4096 points a side");
     m.spectrum = static_cast<int>(v);
+  }
+  if (const auto times = node.get("spectrum_times")) {
+    if (m.spectrum <= 0) {
+      times->fail("'monitor.spectrum_times' needs 'monitor.spectrum', the sample grid");
+    }
+    for (const auto& item : times->elements()) {
+      const double t = item.positive();
+      if (t >= scene.time.end) {
+        item.fail(
+            fmt::format("spectrum time {:g} s is not before the end of the run ({:g} s; the "
+                        "final state's spectrum is taken anyway)",
+                        t, scene.time.end));
+      }
+      if (!m.spectrum_times.empty() && t <= m.spectrum_times.back()) {
+        item.fail("'monitor.spectrum_times' are increasing");
+      }
+      m.spectrum_times.push_back(t);
+    }
   }
   if (const auto probes = node.get("probes")) {
     for (const auto& [name, value] : probes->entries()) {

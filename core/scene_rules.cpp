@@ -43,6 +43,10 @@ void initial_rules(const YamlNode& root, const Scene& s) {
   if (!init) return;
   const Domain& d = s.domain;
   if (s.initial_as<TaylorGreenState>()) needs_periodic(*init, d, 2, "a Taylor–Green vortex");
+  if (s.initial_as<TaylorGreen3DState>()) {
+    if (d.dim != 3) init->fail("Brachet's Taylor–Green vortex is posed in a 3D box");
+    needs_periodic(*init, d, 3, "the 3D Taylor–Green vortex");
+  }
   if (s.initial_as<GerstnerState>()) {
     needs_periodic(*init, d, 1, "a Gerstner wave");
     needs_downward_gravity(root, s, "a Gerstner wave");

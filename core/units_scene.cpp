@@ -107,6 +107,10 @@ void add_initial_scales(const Scene& s, QuantityList& q) {
   if (const auto* tg = s.initial_as<TaylorGreenState>()) {
     q.add("U", "vortex velocity amplitude", dim::velocity, tg->velocity);
     q.add("L", "vortex wavelength", dim::length, tg->wavelength);
+  } else if (const auto* b = s.initial_as<TaylorGreen3DState>()) {
+    q.add("U", "vortex velocity amplitude", dim::velocity, b->velocity);
+    q.add("L", "1 / k (the wavelength over 2 pi)", dim::length,
+          b->wavelength / (2.0 * std::numbers::pi));
   } else if (const auto* t = s.initial_as<TurbulenceState>()) {
     q.add("U", "rms velocity sqrt(<|u|^2>)", dim::velocity, std::sqrt(2.0 * t->energy));
     q.add("L", "peak wavelength 2 pi / k0", dim::length,

@@ -1,6 +1,7 @@
 #include "eulerian/diagnostics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -24,21 +25,30 @@ double kinetic_energy(const Layout& layout, PetscVec u_local, double density) {
 }
 
 double enstrophy(const Layout& layout, PetscVec u_local) {
+  const int dim = layout.dim();
   const Strides at(layout.ghost_faces());
-  const CartesianGrid& grid = layout.grid();
   ReadArray u(u_local);
-  double sum = 0.0, area = 0.0;
-  for_each(layout.owned_cells(), [&](int i, int j, int k) {
-    // The corner (x_i, y_j): v on the y-faces left and right of it, u on the x-faces below and
-    // above; the corner's dual cell spans half of each neighbouring cell.
-    const double dx = 0.5 * (grid.width(0, i) + grid.width(0, i > 0 ? i - 1 : grid.cells(0) - 1));
-    const double dy = 0.5 * (grid.width(1, j) + grid.width(1, j > 0 ? j - 1 : grid.cells(1) - 1));
-    const double w = (u[at.at(i, j, k) * 2 + 1] - u[at.at(i - 1, j, k) * 2 + 1]) / dx -
-                     (u[at.at(i, j, k) * 2] - u[at.at(i, j - 1, k) * 2]) / dy;
-    sum += dx * dy * w * w;
-    area += dx * dy;
-  });
-  return 0.5 * sum_all(sum) / sum_all(area);
+  double sum = 0.0, volume = 0.0;
+  // Component c of the vorticity on the edges along c: at the lower corner (x_a, x_b) of the cell
+  // in the plane of the other two axes a, b, from u_b on the faces either side along a and u_a on
+  // those either side along b; the edge's dual cell spans half of each neighbouring cell in that
+  // plane and the cell's width along c. In 2D only the component normal to the plane exists.
+  for (int c = dim == 2 ? 2 : 0; c < 3; ++c) {
+    const int a = (c + 1) % 3, b = (c + 2) % 3;
+    for_each(layout.owned_cells(), [&](int i, int j, int k) {
+      const std::array<int, 3> n{i, j, k};
+      std::array<int, 3> na = n, nb = n;
+      --na[a], --nb[b];
+      const double da = layout.axis(a).spacing(n[a]), db = layout.axis(b).spacing(n[b]);
+      const long here = at.at(i, j, k) * dim;
+      const double w = (u[here + b] - u[at.at(na[0], na[1], na[2]) * dim + b]) / da -
+                       (u[here + a] - u[at.at(nb[0], nb[1], nb[2]) * dim + a]) / db;
+      const double v = da * db * layout.axis(c).width(n[c]);
+      sum += v * w * w;
+      if (c == 2) volume += v;
+    });
+  }
+  return 0.5 * sum_all(sum) / sum_all(volume);
 }
 
 double velocity_error_l2(const Layout& layout, PetscVec u_local, const ExactFlow& exact, double t) {

@@ -11,8 +11,10 @@ namespace parallax::eulerian {
 
 // rho / 2 sum_d sum_f V_f u_f^2 over every face of the domain (half volumes on the boundary).
 double kinetic_energy(const Layout& layout, PetscVec u_local, double density);
-// 2D: the enstrophy <w^2>/2 over the box, w = dv/dx - du/dy at the cells' corners by the MAC
-// differences (the discrete curl of the face velocities; the ghosts must be filled).
+// The enstrophy <|w|^2>/2 over a periodic box, w the discrete curl of the face velocities (MAC
+// differences) on the cells' edges, in 2D w = dv/dx - du/dy at the corners; the ghosts must be
+// filled. On a periodic MAC grid with D u = 0, 2 nu <|w|^2>/2 is the viscous operator's exact
+// dissipation of the discrete energy (sum |curl u|^2 = sum |grad u|^2 by summation by parts).
 double enstrophy(const Layout& layout, PetscVec u_local);
 
 // Relative L2 error of the velocity on the staggered points the momentum equation advances,

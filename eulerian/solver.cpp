@@ -184,8 +184,8 @@ class EulerianSolver : public Solver {
     build(scene, level);
     stepper_->initialise();
     exact_ = has_exact_error(scene) ? make_exact_flow(scene) : nullptr;
-    periodic_box_ = scene.domain.dim == 2 && scene.domain.periodic(0) && scene.domain.periodic(1) &&
-                    scene.bodies.empty();
+    periodic_box_ = scene.bodies.empty();
+    for (int a = 0; a < scene.domain.dim; ++a) periodic_box_ &= scene.domain.periodic(a);
     series_.clear();
     series_.resize(forces_.size());
     measure_forces();
@@ -372,7 +372,7 @@ class EulerianSolver : public Solver {
   std::unique_ptr<BoundaryConditions> bc_;
   std::unique_ptr<Stepper> stepper_;
   std::unique_ptr<ExactFlow> exact_;
-  bool periodic_box_ = false;       // 2D, periodic both ways, no body: the enstrophy is monitored
+  bool periodic_box_ = false;       // periodic every way, no body: the enstrophy is monitored
   std::vector<BodyForces> forces_;  // the bodies of monitor.forces
   std::vector<std::vector<ForceRecord>> series_;  // one record per step, per body
 };

@@ -7,6 +7,7 @@
 #include "core/analytic/exact_flow.h"
 #include "core/analytic/random_vortices.h"
 #include "core/analytic/shear_layer.h"
+#include "core/analytic/taylor_green.h"
 #include "core/nan_max.h"
 #include "core/parallel.h"
 #include "core/scales.h"
@@ -145,6 +146,15 @@ void Stepper::initialise() {
           const double sign = d == 0 ? 1.0 : -1.0;
           u[owned.at(i, j, k) * dim + d] =
               sign * (field.stream_function(hi) - field.stream_function(lo)) / w;
+        }
+      });
+    } else if (const auto* tg = scene_.initial_as<TaylorGreen3DState>()) {
+      // Point values on the faces: the MAC divergence of sin kx cos ky cos kz e_x - cos kx sin ky
+      // cos kz e_y cancels exactly (both differences carry the factor 2 sin(kh/2)/h).
+      for_each(layout_.owned_faces(), [&](int i, int j, int k) {
+        for (int d = 0; d < dim; ++d) {
+          u[owned.at(i, j, k) * dim + d] =
+              taylor_green_3d_velocity(*tg, scene_.domain, layout_.face_point(d, i, j, k))[d];
         }
       });
     } else if (const auto* layer = scene_.initial_as<ShearLayerState>()) {

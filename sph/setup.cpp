@@ -105,6 +105,10 @@ void fields_at(const Scene& scene, const Settings& s, const RandomVortices* vort
   if (scene.initial_as<TaylorGreenState>()) {
     const TaylorGreen tg = TaylorGreen::from_scene(scene);
     seed.u = tg.velocity(seed.x, 0.0), seed.p = tg.pressure(seed.x, 0.0);
+  } else if (const auto* tg3 = scene.initial_as<TaylorGreen3DState>()) {
+    // Brachet's field with its incompressible pressure: no acoustic start-up transient.
+    seed.u = taylor_green_3d_velocity(*tg3, d, seed.x);
+    seed.p = taylor_green_3d_pressure(*tg3, d, rho0, seed.x);
   } else if (scene.initial_as<TurbulenceState>()) {
     // The incompressible field's velocity and pressure: no acoustic start-up transient.
     seed.u = vortices->velocity(seed.x), seed.p = vortices->pressure(seed.x);

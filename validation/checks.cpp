@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/metric_names.h"
 #include "core/run.h"
 #include "core/scales.h"
 #include "validation/registry.h"
@@ -82,18 +83,20 @@ const char* CheckOutcome::verdict_text() const {
   return "not run";
 }
 
-const char* sample_file(const std::string& metric) {
+std::string sample_file(const std::string& metric) {
   if (metric == "velocity_difference_l2") return "samples.csv";
   if (metric == "wake_velocity_difference_l2") return "wake.csv";
-  if (metric == "spectrum_error" || metric == "spectrum_departure_wavenumber")
-    return "spectrum.csv";
-  return nullptr;
+  const auto [base, t] = split_spectrum_time(metric);
+  if (base == "spectrum_error" || base == "spectrum_departure_wavenumber")
+    return std::isnan(t) ? "spectrum.csv" : spectrum_file(t);
+  return "";
 }
 
 double velocity_difference_l2(const Scene& scene, const std::filesystem::path& a,
                               const std::filesystem::path& b, const std::string& metric) {
-  const char* file = sample_file(metric);
-  if (!file || !std::filesystem::exists(a / file) || !std::filesystem::exists(b / file)) return NAN;
+  const std::string file = sample_file(metric);
+  if (file.empty() || !std::filesystem::exists(a / file) || !std::filesystem::exists(b / file))
+    return NAN;
   const Samples sa = read_samples(a / file), sb = read_samples(b / file);
   if (sa.points.size() != sb.points.size()) return NAN;
   const double unit = coefficient_velocity(scene);
@@ -275,7 +278,7 @@ class Judge {
       if (c.above) e = std::max(e, *c.above - v);
       return e;
     };
-    const bool field = sample_file(c.metric) != nullptr;
+    const bool field = !sample_file(c.metric).empty();
     const double theirs = other && !field ? metric(*other, c.metric, o) : NAN;
     if (o.broken) return o;
     int worst_level = -1;
@@ -287,7 +290,7 @@ class Judge {
                                   other->summary.resolution.h)
                 : velocity_difference_l2(scene_, r.dir, other->dir, c.metric);
         if (!std::isfinite(v)) {
-          const char* file = sample_file(c.metric);
+          const std::string file = sample_file(c.metric);
           o.broken = true;
           o.detail = fmt::format(
               "{} level {} and {} level {} share no {} ({}, {})", r.summary.solver, r.level,

@@ -64,8 +64,9 @@ double observed_order(const Scene& scene, const std::string& solver,
                       const std::vector<LevelRun>& runs, const std::string& metric);
 
 // The record a field cross metric compares: samples.csv (velocity_difference_l2), wake.csv
-// (wake_velocity_difference_l2); null for a scalar metric.
-const char* sample_file(const std::string& metric);
+// (wake_velocity_difference_l2), spectrum.csv (spectrum_error, spectrum_departure_wavenumber) or
+// spectrum_t<T>.csv (the same with the suffix _t<T>); empty for a scalar metric.
+std::string sample_file(const std::string& metric);
 
 // The RMS difference of two runs' sampled velocity (points where both have fluid), in units of
 // the scene's coefficient velocity (an inflow's mean speed, else its velocity scale):

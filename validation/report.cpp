@@ -10,6 +10,7 @@
 #include "validation/bench.h"
 #include "validation/child_run.h"
 #include "validation/figures.h"
+#include "validation/reference_data.h"
 #include "validation/registry.h"
 #include "validation/spectrum.h"
 
@@ -84,43 +85,78 @@ void observe_orders(SceneReport& r) {
 // The final spectra of the runs that wrote one (monitor.spectrum), over the finest run of the
 // scene's reference solver (the spectral one, else none) with their ratios to it; each run's
 // spectrum_error and departure wavenumber against it, against its wall time (<scene>_spectra.csv
-// and the figure's third panel).
+// and the figure's third panel). The spectra at the scene's monitor.spectrum_times in one figure
+// each (<scene>_spectra_t<T>.png).
 void draw_spectra_figure(SceneReport& r, const ReportOptions& o) {
-  std::vector<std::string> dirs;
-  const LevelRun* reference = nullptr;
-  for (const auto& [solver, runs] : r.runs) {
-    for (const auto& run : runs) {
-      if (!std::filesystem::exists(run.dir / "spectrum.csv")) continue;
-      dirs.push_back(run.dir.string());
-      if (solver == "spectral" && (!reference || run.level > reference->level)) reference = &run;
-    }
-  }
-  if (dirs.empty()) return;
-  std::vector<std::string> args = {(o.out / (r.scene.name + "_spectra.png")).string()};
-  if (reference) {
-    r.spectrum_reference = fmt::format("spectral L{}", reference->level);
-    const auto csv = o.out / (r.scene.name + "_spectra.csv");
-    std::ofstream out(csv);
-    out << "solver,level,wall_seconds,spectrum_error,spectrum_departure_wavenumber\n";
+  std::vector<std::string> files = {"spectrum.csv"};
+  for (double t : r.scene.monitor.spectrum_times) files.push_back(spectrum_file(t));
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    const bool final_state = f == 0;
+    std::vector<std::string> dirs;
+    const LevelRun* reference = nullptr;
     for (const auto& [solver, runs] : r.runs) {
       for (const auto& run : runs) {
-        if (&run == reference || !std::filesystem::exists(run.dir / "spectrum.csv")) continue;
-        SpectrumRow row{solver, run.level, run.summary.wall_seconds};
-        const double h = run.summary.resolution.h, href = reference->summary.resolution.h;
-        row.spectrum_error = compare_spectra("spectrum_error", run.dir, h, reference->dir, href);
-        row.departure =
-            compare_spectra("spectrum_departure_wavenumber", run.dir, h, reference->dir, href);
-        out << fmt::format("{},{},{},{},{}\n", solver, run.level, row.wall_seconds,
-                           row.spectrum_error, row.departure);
-        r.spectra.push_back(row);
+        if (!std::filesystem::exists(run.dir / files[f])) continue;
+        dirs.push_back(run.dir.string());
+        if (solver == "spectral" && (!reference || run.level > reference->level)) reference = &run;
       }
     }
-    args.insert(args.end(), {"--reference", reference->dir.string(), "--cost", csv.string()});
+    if (dirs.empty()) continue;
+    const std::string name =
+        r.scene.name + "_spectra" +
+        (final_state ? std::string()
+                     : fmt::format("_t{:g}", r.scene.monitor.spectrum_times[f - 1])) +
+        ".png";
+    std::vector<std::string> args = {(o.out / name).string(), "--file", files[f]};
+    if (reference && final_state) {
+      r.spectrum_reference = fmt::format("spectral L{}", reference->level);
+      const auto csv = o.out / (r.scene.name + "_spectra.csv");
+      std::ofstream out(csv);
+      out << "solver,level,wall_seconds,spectrum_error,spectrum_departure_wavenumber\n";
+      for (const auto& [solver, runs] : r.runs) {
+        for (const auto& run : runs) {
+          if (&run == reference || !std::filesystem::exists(run.dir / "spectrum.csv")) continue;
+          SpectrumRow row{solver, run.level, run.summary.wall_seconds};
+          const double h = run.summary.resolution.h, href = reference->summary.resolution.h;
+          row.spectrum_error = compare_spectra("spectrum_error", run.dir, h, reference->dir, href);
+          row.departure =
+              compare_spectra("spectrum_departure_wavenumber", run.dir, h, reference->dir, href);
+          out << fmt::format("{},{},{},{},{}\n", solver, run.level, row.wall_seconds,
+                             row.spectrum_error, row.departure);
+          r.spectra.push_back(row);
+        }
+      }
+      args.insert(args.end(), {"--reference", reference->dir.string(), "--cost", csv.string()});
+    } else if (reference) {
+      args.insert(args.end(), {"--reference", reference->dir.string()});
+    }
+    if (!o.figures) continue;
+    args.insert(args.end(), dirs.begin(), dirs.end());
+    if (draw_figures("spectra_figure.py", args) && std::filesystem::exists(o.out / name)) {
+      r.figures.push_back(name);
+    }
   }
-  if (!o.figures) return;
-  args.insert(args.end(), dirs.begin(), dirs.end());
-  const std::string name = r.scene.name + "_spectra.png";
-  if (draw_figures("spectra_figure.py", args) && std::filesystem::exists(o.out / name)) {
+}
+
+// The 3D Taylor–Green vortex: every run's -dE/dt over the DNS's, the scheme's own share of the
+// decay, and the peak's error against wall time (<scene>_dissipation.png).
+void draw_dissipation_figure(SceneReport& r, const ReportOptions& o) {
+  if (!r.scene.initial_as<TaylorGreen3DState>() || !o.figures) return;
+  double mass = r.scene.fluid.density;
+  for (int a = 0; a < r.scene.domain.dim; ++a) mass *= r.scene.domain.length(a);
+  std::vector<std::string> args = {(o.out / (r.scene.name + "_dissipation.png")).string(),
+                                   (reference_dir() / "tgv_re1600_spectral512.csv").string(),
+                                   fmt::format("{:.17g}", mass),
+                                   fmt::format("{:.17g}", r.scene.fluid.viscosity.value_or(0.0))};
+  const std::size_t fixed = args.size();
+  for (const auto& [solver, runs] : r.runs) {
+    for (const auto& run : runs) {
+      if (std::filesystem::exists(run.dir / "monitor.csv")) args.push_back(run.dir.string());
+    }
+  }
+  const std::string name = r.scene.name + "_dissipation.png";
+  if (args.size() > fixed && draw_figures("dissipation_figure.py", args) &&
+      std::filesystem::exists(o.out / name)) {
     r.figures.push_back(name);
   }
 }
@@ -149,6 +185,7 @@ void draw_scene_figures(SceneReport& r, const ReportOptions& o) {
     }
   }
   draw_spectra_figure(r, o);
+  draw_dissipation_figure(r, o);
 }
 
 // The scene's sweeps, in a full report: run (or read with --from) into sweeps/<scene>/<name>, their

@@ -300,6 +300,39 @@ std::string turbulence_section(const std::vector<SceneReport>& scenes) {
         out += fmt::format("<img src=\"{0}\" alt=\"{0}\">\n", f);
     }
   }
+  for (const auto& r : scenes) {
+    if (!r.scene.initial_as<TaylorGreen3DState>()) continue;
+    out += fmt::format("<h3><a href=\"#{0}\">{0}</a></h3>\n", r.scene.name);
+    out +=
+        "<p>Against the 512<sup>3</sup> DNS: the dissipation rate -dE/dt of the monitored energy, "
+        "its peak and when, the largest difference over t &le; 20 (over the DNS peak), the "
+        "energy's, and the share of the decay at the peak that is the scheme's, 1 - 2&nu;Z / "
+        "(-dE/dt) (a dash where the solver monitors no enstrophy).</p>\n"
+        "<table><tr><th>solver</th><th>level</th><th>resolution</th><th>wall s</th>"
+        "<th>status (t)</th><th>peak -dE/dt</th><th>at t</th><th>peak error</th>"
+        "<th>time error</th><th>dissipation_error_max</th><th>energy_error_max</th>"
+        "<th>E(5)</th><th>numerical share at peak</th></tr>\n";
+    for (const auto& [solver, runs] : r.runs) {
+      for (const auto& run : runs) {
+        const Summary& s = run.summary;
+        out += fmt::format(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.3g}</td><td>{} ({:.4g} s)</td><td>{}</td>"
+            "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            solver, run.level, resolution_text(s), s.wall_seconds, s.status, s.time,
+            cell(s, "dissipation_peak", "{:.5f}"), cell(s, "dissipation_peak_time", "{:.3f}"),
+            cell(s, "dissipation_peak_error", "{:.3g}"),
+            cell(s, "dissipation_peak_time_error", "{:.3g}"),
+            cell(s, "dissipation_error_max", "{:.3g}"), cell(s, "energy_error_max", "{:.3g}"),
+            cell(s, "kinetic_energy_at_t5", "{:.6f}"),
+            cell(s, "numerical_dissipation_at_peak", "{:.2e}"));
+      }
+    }
+    out += "</table>\n";
+    for (const auto& f : r.figures) {
+      if (f.find("_dissipation") != std::string::npos)
+        out += fmt::format("<img src=\"{0}\" alt=\"{0}\">\n", f);
+    }
+  }
   return out.empty() ? out : "<h2 id=\"turbulence\">Turbulence</h2>\n" + out;
 }
 

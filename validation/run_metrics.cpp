@@ -12,20 +12,12 @@
 #include "core/analytic/taylor_green.h"
 #include "core/nan_max.h"
 #include "core/scales.h"
+#include "validation/dissipation.h"
 #include "validation/reference_data.h"
 
 namespace parallax {
 
 namespace {
-
-double interpolate(const std::vector<double>& t, const std::vector<double>& x, double at) {
-  if (t.empty() || at < t.front() || at > t.back()) return NAN;
-  const auto it = std::lower_bound(t.begin(), t.end(), at);
-  const std::size_t i = static_cast<std::size_t>(it - t.begin());
-  if (i == 0) return x[0];
-  const double w = (at - t[i - 1]) / (t[i] - t[i - 1]);
-  return (1 - w) * x[i - 1] + w * x[i];
-}
 
 Vec box_point(const Scene& s, double fx, double fy) {
   const Domain& d = s.domain;
@@ -234,18 +226,6 @@ void taylor_green_decay(const Scene& s, const Solver& solver, const MonitorLog& 
 // account for, 1 - int 2 nu Z dt / (E(0) - E(T)) with Z the solver's own enstrophy (monitor.csv,
 // trapezoidal in time). The scheme's own dissipation (or, below zero, its energy gain); NaN for a
 // solver that monitors no enstrophy.
-void turbulence_dissipation(const Scene& s, const MonitorLog& log, Metrics& m) {
-  const auto t = log.column("t"), e = log.column("kinetic_energy"), z = log.column("enstrophy");
-  const double area = s.domain.length(0) * s.domain.length(1) * s.fluid.density;
-  const double nu = s.fluid.viscosity.value_or(0.0);
-  double viscous = 0.0;
-  for (std::size_t i = 1; i < z.size() && i < t.size(); ++i) {
-    viscous += 0.5 * (t[i] - t[i - 1]) * 2.0 * nu * (z[i] + z[i - 1]);
-  }
-  const double lost = e.size() >= 2 ? (e.front() - e.back()) / area : NAN;
-  m["numerical_dissipation_fraction"] = z.size() >= 2 && lost != 0.0 ? 1.0 - viscous / lost : NAN;
-}
-
 }  // namespace
 
 std::vector<Vortex> vortices(const Scene& s, const Solver& solver, int n, double fraction) {
@@ -317,7 +297,11 @@ Metrics run_metrics(const Scene& s, const Solver& solver, const MonitorLog& log)
   if (s.initial_as<GerstnerState>() && !exact) gerstner_gauges(s, log, m);
   if (!exact) gerstner_linear_instability(s, solver.time(), m);
   dam_break_front(s, log, m);
-  if (s.initial_as<TurbulenceState>()) turbulence_dissipation(s, log, m);
+  if (s.initial_as<TurbulenceState>()) numerical_dissipation(s, log, m);
+  if (s.initial_as<TaylorGreen3DState>()) {
+    numerical_dissipation(s, log, m);
+    taylor_green_3d_dissipation(s, log, m);
+  }
   if (s.initial_as<ShearLayerState>()) {
     // On the solver's own grid (or particle lattice): interpolation to a finer grid would add
     // extrema of its own.

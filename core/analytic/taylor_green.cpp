@@ -40,4 +40,19 @@ double TaylorGreen::kinetic_energy(double area, double t) const {
   return 0.25 * rho_ * u0_ * u0_ * area * f * f;
 }
 
+Vec taylor_green_3d_velocity(const TaylorGreen3DState& s, const Domain& d, const Vec& x) {
+  const double k = 2.0 * std::numbers::pi / s.wavelength;
+  const double kx = k * (x[0] - d.lo[0]), ky = k * (x[1] - d.lo[1]), kz = k * (x[2] - d.lo[2]);
+  const double cz = s.velocity * std::cos(kz);
+  return Vec(std::sin(kx) * std::cos(ky) * cz, -std::cos(kx) * std::sin(ky) * cz, 0.0);
+}
+
+double taylor_green_3d_pressure(const TaylorGreen3DState& s, const Domain& d, double density,
+                                const Vec& x) {
+  const double k2 = 4.0 * std::numbers::pi / s.wavelength;
+  const double x2 = k2 * (x[0] - d.lo[0]), y2 = k2 * (x[1] - d.lo[1]), z2 = k2 * (x[2] - d.lo[2]);
+  return density * s.velocity * s.velocity / 16.0 * (std::cos(x2) + std::cos(y2)) *
+         (std::cos(z2) + 2.0);
+}
+
 }  // namespace parallax

@@ -29,4 +29,11 @@ class TaylorGreen : public ExactFlow {
   Vec origin_;
 };
 
+// Brachet's 3D Taylor–Green vortex at t = 0 (Brachet et al. 1983), the flow every solver starts
+// from: u = U sin kx cos ky cos kz, v = -U cos kx sin ky cos kz, w = 0 about the box's lower
+// corner, and its pressure p = rho U^2 / 16 (cos 2kx + cos 2ky)(cos 2kz + 2) (mean zero).
+Vec taylor_green_3d_velocity(const TaylorGreen3DState& s, const Domain& d, const Vec& x);
+double taylor_green_3d_pressure(const TaylorGreen3DState& s, const Domain& d, double density,
+                                const Vec& x);
+
 }  // namespace parallax

@@ -569,6 +569,28 @@ std::vector<KeyRun> runs() {
                  EXPECT_LT(e0, 1.02 * asked);
                  EXPECT_TRUE(fs::exists(dir / "spectrum.csv")) << "monitor.spectrum";
                }});
+  // Brachet's vortex at half the speed and a wavelength of half the box: E = U^2 / 8 per unit
+  // volume; the spectra at the scene's times, which the steps land on.
+  r.push_back(
+      {.name = "taylor_green_3d_brachet",
+       .scene = "taylor-green-3d-re1600",
+       .solver = "spectral",
+       .sets = {"solvers.spectral.levels.0={cells: [16, 16, 16]}", "time.end=0.2",
+                "initial.taylor_green_3d.velocity=0.5",
+                "initial.taylor_green_3d.wavelength=3.141592653589793",
+                "monitor.spectrum_times=[0.05, 0.1]"},
+       .check = [](const fs::path& dir) {
+         const Monitor m = read_monitor(dir / "monitor.csv");
+         const double e0 = m.rows.at(0).at(m.column("kinetic_energy"));
+         EXPECT_NEAR(e0 / std::pow(2.0 * M_PI, 3), 0.25 / 8.0, 1e-12);
+         for (const auto& [file, time] :
+              {std::pair{"spectrum_t0.05.csv", "0.05"}, std::pair{"spectrum_t0.1.csv", "0.1"}}) {
+           const std::string text = read_text(dir / file);
+           EXPECT_NE(text.find("Parseval checked"), std::string::npos) << file;
+           EXPECT_NE(text.find(fmt::format("spectrum at t = {} s", time)), std::string::npos)
+               << file;
+         }
+       }});
   // The shear layer at twice the speed: |u| = U tanh(...) at the start, up to the small sine.
   r.push_back({.name = "shear_layer",
                .scene = "shear-layer-thin",

@@ -155,17 +155,35 @@ TEST(Spectrum, WindowedBoxReportsTheWindowsEnergyFactor) {
 namespace parallax {
 namespace {
 
-// Writes a spectrum.csv of shells k = 1..n with E(k) = f(k) into dir.
+// Writes a spectrum.csv (or the file named) of shells k = 1..n with E(k) = f(k) into dir.
 std::filesystem::path spectrum_run(const std::string& name, int n,
-                                   const std::function<double(double)>& f) {
+                                   const std::function<double(double)>& f,
+                                   const std::string& file = "spectrum.csv") {
   const auto dir = std::filesystem::temp_directory_path() / "parallax-test-spectra" / name;
   std::filesystem::create_directories(dir);
   Spectrum s;
   s.shell_width = 1.0;
   for (int m = 1; m <= n; ++m) s.k.push_back(m), s.energy.push_back(f(m));
   s.field_energy = s.total();
-  write_spectrum(dir / "spectrum.csv", s, 1.0);
+  write_spectrum(dir / file, s, 1.0);
   return dir;
+}
+
+TEST(CompareSpectra, RoundOffShellsAreLeftOutAndTimedFilesRead) {
+  // k = 1 holds round-off in both (a mode the flow's symmetry keeps empty: 1e-33 against 1e-32),
+  // which is no energy to compare; the rest 10 % apart.
+  auto f = [](double scale) {
+    return [scale](double k) { return k == 1 ? 1e-33 * scale : scale * std::pow(k, -3.0); };
+  };
+  const double h = std::numbers::pi / 30.0;  // shells 1..10 compared
+  const auto ref = spectrum_run("timed", 60, f(1.0), spectrum_file(9.0));
+  const auto run = spectrum_run("timed-run", 30, f(1.1), spectrum_file(9.0));
+  EXPECT_NEAR(compare_spectra("spectrum_error_t9", run, h, ref, h), std::log(1.1), 1e-9);
+  EXPECT_TRUE(std::isnan(compare_spectra("spectrum_error", run, h, ref, h))) << "no spectrum.csv";
+  // Energy where the reference has round-off only is compared, and fails.
+  const auto filled = spectrum_run(
+      "timed-filled", 30, [](double k) { return std::pow(k, -3.0); }, spectrum_file(9.0));
+  EXPECT_GT(compare_spectra("spectrum_error_t9", filled, h, ref, h), 60.0);
 }
 
 TEST(CompareSpectra, ErrorOverTheResolvedThirdAndTheFactorTwoDeparture) {

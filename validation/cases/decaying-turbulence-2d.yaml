@@ -11,7 +11,7 @@ initial:
   turbulence: {energy: 0.5, peak_wavenumber: 6, seed: 1}
 # Three turnover times L / U. Later, the solutions of two resolutions part as chaos amplifies
 # their differences: at t = 5 the spectral solver's 256^2 and 512^2 spectra differ by 9 % in a
-# shell (0.043 in log at t = 3), the difference of two realisations rather than of two errors.
+# shell (0.055 in log at t = 3), the difference of two realisations rather than of two errors.
 time: {end: 3.0, cfl: 0.5}
 output: {interval: 1.0}
 monitor:
@@ -49,7 +49,7 @@ checks:
     against_level: 1
     kind: cross
     below: 0.09
-    about: "the reference's own convergence - its 256^2 spectrum against its 512^2 one at t = 3, within half the Eulerian solver's bound log 1.2 (measured 0.043; 512^2 against 1024^2 0.0023)"
+    about: "the reference's own convergence - its 256^2 spectrum against its 512^2 one at t = 3, within half the Eulerian solver's bound log 1.2 (measured 0.055; 512^2 against 1024^2 0.0023)"
   - metric: kinetic_energy
     solver: spectral
     levels: [0]
@@ -89,7 +89,7 @@ checks:
     against_level: 1
     kind: cross
     below: 0.1823
-    open: "issue 23's log 1.2 up to k = 42 at 256^2 - measured 0.268 (0.367 at 128^2 up to k = 21, 0.159 at 512^2 up to k = 85); a halved time step changes it by 2 %, so the error is the second-order space discretisation's, shell by shell in one realisation"
+    open: "issue 23's log 1.2 up to k = 42 at 256^2 - measured 0.275 (0.367 at 128^2 up to k = 21, 0.159 at 512^2 up to k = 85); a halved time step changes it by 2 %, so the error is the second-order space discretisation's, shell by shell in one realisation"
     about: "the largest |log(E/E_ref)| over the shells up to a third of the 256^2 cut-off, the Eulerian spectrum sampled on its own faces (no interpolation)"
   - metric: spectrum_error
     solver: eulerian

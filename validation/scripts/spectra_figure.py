@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Overlay kinetic-energy spectra E(k) of Parallax runs (spectrum.csv + summary.json in each run).
 
-usage: spectra_figure.py OUT_PNG [--reference RUN_DIR [--cost CSV]] RUN_DIR...
+usage: spectra_figure.py OUT_PNG [--file NAME] [--reference RUN_DIR [--cost CSV]] RUN_DIR...
+
+--file: the spectrum file in each run directory (default spectrum.csv, the final state's;
+spectrum_t<T>.csv for the spectrum taken at t = T).
 
 With --reference, a second panel shows each run's E(k) / E_ref(k), shell by shell, with the bands
 1.2 and 2 either way (the Eulerian bound of spectrum_error and SPH's departure). With --cost (the
@@ -23,12 +26,21 @@ COLOURS = {"exact": "black", "spectral": "black", "eulerian": "tab:blue", "lagra
 LINESTYLES = ["-", "--", ":", "-."]
 
 
+FILE = "spectrum.csv"
+
+
 def read(run):
-    with open(os.path.join(run, "spectrum.csv")) as f:
-        rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))][1:]
+    """k, E, the run's summary, and the spectrum's time (from its header)."""
+    with open(os.path.join(run, FILE)) as f:
+        lines = f.readlines()
+    rows = [r for r in csv.reader(line for line in lines if not line.startswith("#"))][1:]
     with open(os.path.join(run, "summary.json")) as f:
         summary = json.load(f)
-    return [float(r[0]) for r in rows], [float(r[1]) for r in rows], summary
+    time = summary["time"]
+    for line in lines:
+        if line.startswith("# kinetic-energy spectrum at t = "):
+            time = float(line.split("t = ")[1].split()[0])
+    return [float(r[0]) for r in rows], [float(r[1]) for r in rows], dict(summary, time=time)
 
 
 def draw_cost(ax, csv_file, reference):
@@ -57,9 +69,12 @@ def draw_cost(ax, csv_file, reference):
 
 
 def main():
+    global FILE
     args = sys.argv[1:]
     out, reference = args[0], None
     runs = args[1:]
+    if len(runs) >= 2 and runs[0] == "--file":
+        FILE, runs = runs[1], runs[2:]
     cost = None
     if len(runs) >= 2 and runs[0] == "--reference":
         reference, runs = runs[1], runs[2:]
@@ -73,7 +88,10 @@ def main():
         if cost:
             draw_cost(fig.add_subplot(grid[:, 1]), cost, reference)
         kr, er, _ = read(reference)
-        ref = {round(k, 9): e for k, e in zip(kr, er) if e > 0}
+        # Shells of round-off only (below 1e-12 of the fullest: modes the flow's symmetry keeps
+        # empty) have no ratio to draw, as compare_spectra leaves them out.
+        floor = 1e-12 * max(er)
+        ref = {round(k, 9): e for k, e in zip(kr, er) if e > floor}
     else:
         fig, ax = plt.subplots(figsize=(7, 5))
         rx, ref = None, {}
@@ -100,7 +118,9 @@ def main():
             ratio = [(a, b / ref[round(a, 9)]) for a, b in pts if round(a, 9) in ref]
             rx.semilogx([p[0] for p in ratio], [p[1] for p in ratio], **style)
         if anchor is None:
-            anchor = pts[0]
+            # The guides start from the first shell that holds a thousandth of the run's fullest.
+            top = max(p[1] for p in pts)
+            anchor = next(p for p in pts if p[1] >= 1e-3 * top)
     if anchor:
         k0, e0 = anchor
         ks = [k0 * 2 ** i for i in range(6)]

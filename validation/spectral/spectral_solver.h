@@ -12,11 +12,12 @@
 // the advective CFL, dt = cfl / max sum_a |u_a| / h_a; viscosity sets no bound.
 //
 // Fields are FFTW real-to-complex transforms with u^ = FFT(u) / N, on collocation points at the
-// cell centres of an N_x x N_y grid of the box (`cells` of a level). The code loops over modes
-// and axes with the dimension as a parameter: 3D is one more index of the same loops.
+// cell centres of an N_x x N_y (x N_z) grid of the box (`cells` of a level), in 2D or 3D: the
+// same loops with one more index; the vorticity is its z component in 2D and a vector in 3D.
 //
 // sample_velocity evaluates the Fourier series at the points themselves (spectral interpolation,
-// exact for the discrete solution); points that share a y share the inner sums.
+// exact for the discrete solution); in 2D points that share a y share the inner sums, in 3D each
+// point sums every kept mode.
 #include <memory>
 
 #include "core/solver.h"
