@@ -4,19 +4,10 @@
 #include <cmath>
 
 #include "core/nan_max.h"
+#include "core/scales.h"
 #include "validation/reference_data.h"
 
 namespace parallax {
-
-namespace {
-
-double box_volume(const Scene& s) {
-  double v = 1.0;
-  for (int a = 0; a < s.domain.dim; ++a) v *= s.domain.length(a);
-  return v;
-}
-
-}  // namespace
 
 double interpolate(const std::vector<double>& t, const std::vector<double>& x, double at) {
   if (t.empty() || at < t.front() || at > t.back()) return NAN;
@@ -65,7 +56,7 @@ Peak series_peak(const std::vector<double>& t, const std::vector<double>& x) {
 
 void numerical_dissipation(const Scene& s, const MonitorLog& log, Metrics& m) {
   const auto t = log.column("t"), e = log.column("kinetic_energy"), z = log.column("enstrophy");
-  const double mass = box_volume(s) * s.fluid.density;
+  const double mass = fluid_volume(s) * s.fluid.density;
   const double nu = s.fluid.viscosity.value_or(0.0);
   double viscous = 0.0;
   for (std::size_t i = 1; i < z.size() && i < t.size(); ++i) {
@@ -82,7 +73,7 @@ void taylor_green_3d_dissipation(const Scene& s, const MonitorLog& log, Metrics&
   const Peak ref = series_peak(t_ref, eps_ref);
 
   const auto t = log.column("t"), big_e = log.column("kinetic_energy"), z = log.column("enstrophy");
-  const double mass = box_volume(s) * s.fluid.density;
+  const double mass = fluid_volume(s) * s.fluid.density;
   std::vector<double> e;
   for (double v : big_e) e.push_back(v / mass);
   const Rate eps = decay_rate(t, e);

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/errors.h"
+#include "core/scales.h"
 #include "validation/bench.h"
 #include "validation/child_run.h"
 #include "validation/figures.h"
@@ -142,8 +143,7 @@ void draw_spectra_figure(SceneReport& r, const ReportOptions& o) {
 // decay, and the peak's error against wall time (<scene>_dissipation.png).
 void draw_dissipation_figure(SceneReport& r, const ReportOptions& o) {
   if (!r.scene.initial_as<TaylorGreen3DState>() || !o.figures) return;
-  double mass = r.scene.fluid.density;
-  for (int a = 0; a < r.scene.domain.dim; ++a) mass *= r.scene.domain.length(a);
+  const double mass = fluid_volume(r.scene) * r.scene.fluid.density;
   std::vector<std::string> args = {(o.out / (r.scene.name + "_dissipation.png")).string(),
                                    (reference_dir() / "tgv_re1600_spectral512.csv").string(),
                                    fmt::format("{:.17g}", mass),
