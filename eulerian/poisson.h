@@ -14,6 +14,12 @@ namespace parallax::eulerian {
 
 // M on the cell DMDA (the multigrid's coarse operators are Galerkin products of it).
 MatHandle assemble_poisson(const Layout& layout, const BoundaryConditions& bc);
+// M_beta = -V D beta G with a coefficient beta > 0 per face (1 / rho of a two-phase flow): the
+// layout's ghosted face array (dof = dim), the face of a wall included. reassemble_poisson puts
+// new values into the same nonzeros.
+MatHandle assemble_poisson(const Layout& layout, const BoundaryConditions& bc, const double* beta);
+void reassemble_poisson(Mat m, const Layout& layout, const BoundaryConditions& bc,
+                        const double* beta);
 // The same finite-volume operator on another grid of the box (a multigrid level).
 MatHandle assemble_poisson(DM dm, const std::array<Axis, 3>& axes, int dim,
                            const BoundaryConditions& bc);
@@ -40,6 +46,18 @@ std::unique_ptr<PoissonSolver> make_krylov_poisson(const Layout& layout,
 std::unique_ptr<PoissonSolver> make_krylov_poisson(const Layout& layout,
                                                    const BoundaryConditions& bc, MatHandle matrix);
 std::unique_ptr<PoissonSolver> make_fft_poisson(const Layout& layout);
+
+// The variable-coefficient equation M_beta phi = b (a density that changes across an interface):
+// CG + BoomerAMG on the assembled M_beta, whose preconditioner is set up again on the first solve
+// after each set_coefficient (an algebraic hierarchy follows the coefficient's jumps, which a
+// geometric one on the constant operator's levels would not).
+class VariablePoisson : public PoissonSolver {
+ public:
+  virtual void set_coefficient(const double* beta_local) = 0;
+};
+// beta = 1 until the first set_coefficient.
+std::unique_ptr<VariablePoisson> make_variable_poisson(const Layout& layout,
+                                                       const BoundaryConditions& bc);
 // The slab decomposition the FFT solver needs (cells per rank along the last axis).
 std::vector<PetscInt> fft_slabs(const CartesianGrid& grid);
 

@@ -115,6 +115,7 @@ class KrylovPoisson : public PoissonSolver {
   }
 
   std::string describe() const override { return what_; }
+  Mat matrix() const { return matrix_; }
 
  private:
   // M as a shell whose product is the V-cycle's stencil loop (no matrix traffic).
@@ -221,7 +222,34 @@ class KrylovPoisson : public PoissonSolver {
   std::string what_;
 };
 
+class VariableKrylov : public VariablePoisson {
+ public:
+  VariableKrylov(const Layout& layout, const BoundaryConditions& bc)
+      : layout_(layout),
+        bc_(bc),
+        solver_(layout, bc, PoissonMethod::boomeramg, assemble_poisson(layout, bc)) {}
+  void set_coefficient(const double* beta) override {
+    reassemble_poisson(solver_.matrix(), layout_, bc_, beta);
+  }
+  int solve(PetscVec b, PetscVec phi, double tolerance) override {
+    return solver_.solve(b, phi, tolerance);
+  }
+  std::string describe() const override {
+    return solver_.describe() + " on the variable-coefficient operator";
+  }
+
+ private:
+  const Layout& layout_;
+  const BoundaryConditions& bc_;
+  KrylovPoisson solver_;
+};
+
 }  // namespace
+
+std::unique_ptr<VariablePoisson> make_variable_poisson(const Layout& layout,
+                                                       const BoundaryConditions& bc) {
+  return std::make_unique<VariableKrylov>(layout, bc);
+}
 
 std::unique_ptr<PoissonSolver> make_krylov_poisson(const Layout& layout,
                                                    const BoundaryConditions& bc,

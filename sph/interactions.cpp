@@ -5,12 +5,15 @@
 #include <cmath>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
+#include "core/parallel.h"
 #include "sph/continuity.h"
 #include "sph/interpolation.h"
 #include "sph/momentum.h"
 #include "sph/shifting_sums.h"
 #include "sph/sweep.h"
+#include "sph/vorticity.h"
 #include "sph/wall_pressure.h"
 
 namespace parallax::sph {
@@ -104,6 +107,19 @@ class KernelInteractions final : public Interactions {
   void concentration(System& s) const override {
     ConcentrationSweep<K> body(kernel_, s.fluid, s.walls);
     run(s, body);
+  }
+
+  double enstrophy(System& s) const override {
+    std::vector<double> w2(static_cast<std::size_t>(s.fluid.size()));
+    VorticitySweep<K> body(kernel_, s.fluid, s.walls, w2.data());
+    const Sources fluid = s.fluid_sources();
+    sweep<D>(s.grid, fluid, fluid, nullptr, body);
+    double z = 0.0, volume = 0.0;
+    for (long a = 0; a < s.fluid.size(); ++a) {
+      z += s.fluid.volume[a] * w2[static_cast<std::size_t>(a)];
+      volume += s.fluid.volume[a];
+    }
+    return 0.5 * sum_all(z) / sum_all(volume);
   }
 
   void velocity_at(const System& s, std::span<const Vec> points,

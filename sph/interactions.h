@@ -40,6 +40,10 @@ class Interactions {
   // the equation of state's p and V of the current densities.
   virtual void fluid_state_at(const System& s, std::span<const Vec> points,
                               std::span<PointState> out) const = 0;
+  // The enstrophy <|w|^2> / 2 over the fluid (volume-weighted), w the kernel curl of the velocity
+  // (sph/vorticity.h); the fluid's neighbours only (periodic boxes). Needs V of the current
+  // densities.
+  virtual double enstrophy(System& s) const = 0;
   // The fluid fraction C(x) = sum_b V_b W(x - x_b).
   virtual double fluid_fraction(const System& s, const Vec& point) const = 0;
 };

@@ -173,6 +173,7 @@ Diagnostics SphSolver::diagnostics() const {
     d.values.push_back({"lift_surface_" + name, r.lift_surface});
     d.values.push_back({"pressure_difference_" + name, r.pressure_difference});
   }
+  if (const auto z = enstrophy()) d.values.push_back({"enstrophy", *z});
   if (scene_->domain.has(BoundaryKind::free_surface)) {
     system_->equation_of_state();
     dynamics_->interactions().concentration(*system_);
@@ -182,6 +183,15 @@ Diagnostics SphSolver::diagnostics() const {
         {"particles_outside_box", static_cast<double>(particles_outside_box(*system_, *scene_))});
   }
   return d;
+}
+
+std::optional<double> SphSolver::enstrophy() const {
+  if (!scene_->bodies.empty()) return std::nullopt;
+  for (int a = 0; a < scene_->domain.dim; ++a) {
+    if (!scene_->domain.periodic(a)) return std::nullopt;
+  }
+  system_->equation_of_state();
+  return dynamics_->interactions().enstrophy(*system_);
 }
 
 void SphSolver::sample_velocity(std::span<const Vec> points, std::span<Vec> out) const {
@@ -219,6 +229,7 @@ Metrics SphSolver::metrics() const {
             {"particles_splashed_out", static_cast<double>(s.splashed_out)},
             {"particles_leaked", static_cast<double>(s.lost - s.splashed_out)}};
   if (advance_seconds_ > 0.0) m["interactions_per_second"] = p.pairs / advance_seconds_;
+  if (const auto z = enstrophy()) m["enstrophy"] = *z;
   if (p.targets > 0.0) m["neighbours_per_particle"] = p.pairs / p.targets;
   if (scene_->initial_as<HydrostaticState>()) {
     m["pressure_profile_error"] = pressure_profile_error(s, *scene_);

@@ -11,6 +11,7 @@
 // OpenMP: one MPI rank.
 #include <chrono>
 #include <memory>
+#include <optional>
 
 #include "core/force_series.h"
 #include "core/solver.h"
@@ -53,6 +54,8 @@ class SphSolver final : public Solver {
   std::unique_ptr<BodyForces> body_forces_;  // the first body of monitor.forces, or null
   std::vector<ForceRecord> force_series_;    // one record per step
   void measure_forces();
+  // The enstrophy of a periodic box without bodies (monitored, as by the other solvers).
+  std::optional<double> enstrophy() const;
   double advance_seconds_ = 0.0;
 };
 
