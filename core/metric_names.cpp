@@ -70,6 +70,9 @@ const std::vector<std::string>& metric_names() {
       "dissipation_peak", "dissipation_peak_time", "dissipation_peak_error",
       "dissipation_peak_time_error", "dissipation_error_max", "energy_error_max",
       "enstrophy_error_laminar", "kinetic_energy_at_t5", "numerical_dissipation_at_peak",
+      // the Eulerian volume of fluid: the liquid's volume change (relative), how far c left [0, 1],
+      // and a standing wave's amplitude against Prosperetti's (core/analytic/standing_wave.h)
+      "liquid_volume_error", "volume_fraction_overshoot", "amplitude_error_max",
       // the doubly periodic shear layer: its vortices, spurious ones included
       "vortex_count",
       // the run loop: the largest step over the solver's stable step (above 1 only beyond bounds)

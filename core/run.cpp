@@ -215,6 +215,7 @@ class RunLoop {
                     last_checkpoint_ = Clock::now();
   double last_dt_ = 0.0;
   double attempt_dt_ = 0.0;          // the step being taken, while the solver takes it
+  double first_bound_ = 0.0;         // the solver's stable step at this run's first step
   std::size_t snapshots_taken_ = 0;  // of opt_.snapshot_times
   bool stopped_ = false;
   RunResult result_;
@@ -340,6 +341,16 @@ void RunLoop::step_once() {
         fmt::format("the stable time step is {} (the velocity is not finite or "
                     "has blown up)",
                     bound));
+  }
+  // A stable step that collapses (the velocity growing without bound between monitor rows, which
+  // then come no more) stops the run instead of creeping on: below 1e-9 of the first step's bound
+  // (or of a tenth of the run, when the start sets no finite scale).
+  if (first_bound_ == 0.0) first_bound_ = std::min(bound, 0.1 * scene_.time.end);
+  if (bound < 1e-9 * first_bound_) {
+    throw SolverUnstable(
+        fmt::format("the stable time step fell to {:.3g} s, below 1e-9 of the first step's "
+                    "{:.3g} s: the flow has blown up",
+                    bound, first_bound_));
   }
   if (dt_fixed_ && *dt_fixed_ > bound * (1.0 + 1e-6) && !scene_.beyond_bounds) {
     throw SolverUnstable(

@@ -34,6 +34,9 @@ double velocity_scale(const Scene& s) {
     const double k = 2.0 * std::numbers::pi / w->wavelength;
     return std::sqrt(s.gravity->norm() * k) * w->steepness / k;
   }
+  if (const auto* w = s.initial_as<StandingWaveState>()) {
+    return w->amplitude * std::sqrt(s.gravity->norm() * 2.0 * std::numbers::pi / w->wavelength);
+  }
   if (s.initial_as<PoiseuilleState>()) {
     const double h = s.domain.length(1);
     return std::abs((*s.body_force)[0]) * h * h / (8.0 * *s.fluid.viscosity);
@@ -53,6 +56,7 @@ double length_scale(const Scene& s) {
     return 2.0 * std::numbers::pi / t->peak_wavenumber;
   if (s.initial_as<ShearLayerState>()) return s.domain.length(0);
   if (const auto* w = s.initial_as<GerstnerState>()) return w->wavelength;
+  if (const auto* w = s.initial_as<StandingWaveState>()) return w->wavelength;
   if (!s.bodies.empty()) return 2.0 * s.bodies.front().radius;
   if (s.initial_as<HydrostaticState>() || s.initial_as<ColumnState>()) return fluid_height(s);
   for (int s_ = 0; s_ < 2 * s.domain.dim; ++s_) {

@@ -34,10 +34,17 @@ const char* check_kind_name(CheckKind kind) {
 }
 
 const char* initial_name(const InitialState& s) {
-  static const char* names[] = {"rest",       "taylor_green", "gerstner",
-                                "poiseuille", "hydrostatic",  "column",
-                                "turbulence", "shear_layer",  "taylor_green_3d"};
+  static const char* names[] = {
+      "rest",   "taylor_green", "gerstner",    "poiseuille",      "hydrostatic",
+      "column", "turbulence",   "shear_layer", "taylor_green_3d", "standing_wave"};
   return names[s.index()];
+}
+
+UpperFluid Fluid::upper() const {
+  if (above) return *above;
+  UpperFluid air;
+  if (viscous()) air.viscosity = 1.8e-5 / air.density;
+  return air;
 }
 
 bool Domain::has(BoundaryKind k) const {

@@ -15,11 +15,22 @@
 
 namespace parallax {
 
+// The lighter fluid above a free surface, for solvers that carry both phases (the Eulerian volume
+// of fluid). Air by default: 1.2 kg/m^3, a dynamic viscosity 1.8e-5 Pa s (kinematic 1.5e-5 m^2/s)
+// when the liquid is viscous, inviscid when it is not.
+struct UpperFluid {
+  double density = 1.2;             // kg/m^3
+  std::optional<double> viscosity;  // kinematic, m^2/s
+};
+
 struct Fluid {
   double density = 1.0;               // kg/m^3
   std::optional<double> viscosity;    // kinematic, m^2/s; absent or zero: inviscid
   std::optional<double> sound_speed;  // m/s; weakly compressible solvers only
+  std::optional<UpperFluid> above;    // given: the scene has two phases (fluid.above)
   bool viscous() const { return viscosity && *viscosity > 0.0; }
+  // The fluid above, as given or air.
+  UpperFluid upper() const;
 };
 
 // Sides of the box: -x, +x, -y, +y, -z, +z.
@@ -84,7 +95,10 @@ struct HydrostaticState {
 };  // rest, filled to this depth above the floor
 struct ColumnState {
   Vec lo = Vec::Zero(), hi = Vec::Ones();
-};  // a resting column (dam break)
+};                          // a resting column (dam break)
+struct StandingWaveState {  // at rest below y = level + amplitude cos(2 pi x / wavelength)
+  double level = 0.0, amplitude = 0.01, wavelength = 1.0;
+};
 
 struct TurbulenceState {         // random-phase vortices (core/analytic/random_vortices.h)
   double energy = 0.5;           // <|u|^2> / 2 (m^2/s^2)
@@ -105,9 +119,9 @@ struct TaylorGreen3DState {
   double wavelength = 1.0;  // 2 pi / k, the box side by default
 };
 
-using InitialState =
-    std::variant<RestState, TaylorGreenState, GerstnerState, PoiseuilleState, HydrostaticState,
-                 ColumnState, TurbulenceState, ShearLayerState, TaylorGreen3DState>;
+using InitialState = std::variant<RestState, TaylorGreenState, GerstnerState, PoiseuilleState,
+                                  HydrostaticState, ColumnState, TurbulenceState, ShearLayerState,
+                                  TaylorGreen3DState, StandingWaveState>;
 const char* initial_name(const InitialState& s);
 
 struct TimeControl {

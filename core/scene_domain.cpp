@@ -8,11 +8,25 @@
 namespace parallax::scene_parse {
 
 Fluid fluid(const YamlNode& node) {
-  node.only_keys({"density", "viscosity", "sound_speed"});
+  node.only_keys({"density", "viscosity", "sound_speed", "above"});
   Fluid f;
   f.density = node.require("density").positive();
   if (const auto nu = node.get("viscosity"); nu && !nu->is_null()) f.viscosity = nu->non_negative();
   if (const auto c = node.get("sound_speed"); c && !c->is_null()) f.sound_speed = c->positive();
+  if (const auto above = node.get("above")) {
+    above->only_keys({"density", "viscosity"});
+    UpperFluid u;
+    const YamlNode rho = above->require("density");
+    u.density = rho.positive();
+    if (u.density >= f.density) {
+      rho.fail(fmt::format("the fluid above ({} kg/m^3) must be lighter than the liquid below ({})",
+                           u.density, f.density));
+    }
+    if (const auto nu = above->get("viscosity"); nu && !nu->is_null()) {
+      u.viscosity = nu->non_negative();
+    }
+    f.above = u;
+  }
   return f;
 }
 

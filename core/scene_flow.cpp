@@ -30,9 +30,9 @@ double tiling_wavelength(const YamlNode& node, const Domain& d, int axes) {
 }  // namespace
 
 InitialState initial(const YamlNode& node, const Domain& d) {
-  const std::vector<std::string> kinds = {"rest",       "taylor_green", "gerstner",
-                                          "poiseuille", "hydrostatic",  "column",
-                                          "turbulence", "shear_layer",  "taylor_green_3d"};
+  const std::vector<std::string> kinds = {
+      "rest",   "taylor_green", "gerstner",    "poiseuille",      "hydrostatic",
+      "column", "turbulence",   "shear_layer", "taylor_green_3d", "standing_wave"};
   const std::string kind = node.single_key(kinds, "initial state");
   if (node.is_scalar()) {
     if (kind == "rest") return RestState{};
@@ -98,6 +98,25 @@ InitialState initial(const YamlNode& node, const Domain& d) {
       p.fail("the doubly periodic shear layer is posed on a square box");
     }
     return l;
+  }
+  if (kind == "standing_wave") {
+    p.only_keys({"level", "amplitude", "wavelength"});
+    StandingWaveState w;
+    const YamlNode level = p.require("level"), amplitude = p.require("amplitude");
+    w.level = level.number();
+    w.amplitude = amplitude.positive();
+    w.wavelength = tiling_wavelength(p, d, 1);
+    if (w.level - w.amplitude <= d.lo[1] || w.level + w.amplitude >= d.hi[1]) {
+      level.fail(fmt::format("the surface {} +- {} must lie inside the box's height [{}, {}]",
+                             w.level, w.amplitude, d.lo[1], d.hi[1]));
+    }
+    if (w.amplitude * 2.0 * std::numbers::pi / w.wavelength > 0.3) {
+      amplitude.fail(
+          fmt::format("ka = {:.3g}: the standing wave is a small-amplitude solution "
+                      "(ka <= 0.3)",
+                      w.amplitude * 2.0 * std::numbers::pi / w.wavelength));
+    }
+    return w;
   }
   if (kind == "hydrostatic") {
     p.only_keys({"depth"});

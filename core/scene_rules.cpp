@@ -61,6 +61,10 @@ void initial_rules(const YamlNode& root, const Scene& s) {
     if (d.dim != 2) init->fail("the random-vortex field is built in 2D only");
   }
   if (s.initial_as<ColumnState>()) needs_downward_gravity(root, s, "a dam-break column");
+  if (s.initial_as<StandingWaveState>()) {
+    needs_periodic(*init, d, 1, "a standing wave");
+    needs_downward_gravity(root, s, "a standing wave");
+  }
   if (s.initial_as<PoiseuilleState>()) {
     needs_periodic(*init, d, 1, "Poiseuille flow");
     if (!s.body_force || (*s.body_force)[0] == 0.0 || (*s.body_force)[1] != 0.0) {

@@ -124,6 +124,9 @@ void add_initial_scales(const Scene& s, QuantityList& q) {
     add_poiseuille_scales(s, q);
   } else if (const auto* h = s.initial_as<HydrostaticState>()) {
     q.add("H", "water depth", dim::length, h->depth);
+  } else if (const auto* w = s.initial_as<StandingWaveState>()) {
+    q.add("a", "initial amplitude", dim::length, w->amplitude);
+    q.add("lambda", "wavelength", dim::length, w->wavelength);
   } else if (const auto* c = s.initial_as<ColumnState>()) {
     q.add("W", "column width", dim::length, c->hi.x() - c->lo.x());
     q.add("H", "column height", dim::length, c->hi.y() - c->lo.y());

@@ -180,4 +180,21 @@ void sample_velocity(const Layout& layout, PetscVec u_local, std::span<const Vec
   }
 }
 
+std::array<Vec, 3> mac_staggering() {
+  std::array<Vec, 3> at;
+  for (int d = 0; d < 3; ++d) {
+    at[d] = Vec::Constant(0.5);
+    at[d][d] = 0.0;  // component d on the faces normal to axis d
+  }
+  return at;
+}
+
+ResolutionInfo grid_resolution(const Layout& layout) {
+  ResolutionInfo r;
+  for (int a = 0; a < layout.dim(); ++a) r.cells.push_back(layout.axis(a).n());
+  r.unknowns = layout.cell_count();
+  r.h = layout.grid().min_width();
+  return r;
+}
+
 }  // namespace parallax::eulerian

@@ -5,12 +5,19 @@
 
 #include "core/analytic/exact_flow.h"
 #include "core/analytic/gerstner.h"
+#include "core/solver.h"
 #include "eulerian/layout.h"
 
 namespace parallax::eulerian {
 
 // rho / 2 sum_d sum_f V_f u_f^2 over every face of the domain (half volumes on the boundary).
 double kinetic_energy(const Layout& layout, PetscVec u_local, double density);
+
+// Where each velocity component of a MAC cell lives, in cells from its lower corner (Solver::
+// staggering): component d on the faces normal to axis d.
+std::array<Vec, 3> mac_staggering();
+// The layout's cells per axis, their count and the smallest width (Solver::resolution).
+ResolutionInfo grid_resolution(const Layout& layout);
 // The enstrophy <|w|^2>/2 over a periodic box, w the discrete curl of the face velocities (MAC
 // differences) on the cells' edges, in 2D w = dv/dx - du/dy at the corners; the ghosts must be
 // filled. On a periodic MAC grid with D u = 0, 2 nu <|w|^2>/2 is the viscous operator's exact

@@ -32,7 +32,7 @@ double cell_curl(const Layout& layout, const double* u, const Strides& at, int a
 }  // namespace
 
 void write_fields(Output& out, const Layout& layout, PetscVec u_local, PetscVec pressure,
-                  double density) {
+                  double density, PetscVec fraction) {
   const int dim = layout.dim();
   const IndexBox& cells = layout.owned_cells();
   const Strides at(layout.ghost_faces()), owned(cells);
@@ -52,9 +52,15 @@ void write_fields(Output& out, const Layout& layout, PetscVec u_local, PetscVec 
       vorticity[3 * c + 2] = cell_curl(layout, u.data(), at, 0, 1, i, j, k);
     }
   });
-  const FieldView fields[] = {{"velocity", Centering::cell, 3, velocity},
-                              {"pressure", Centering::cell, 1, p},
-                              {"vorticity", Centering::cell, 3, vorticity}};
+  std::vector<FieldView> fields = {{"velocity", Centering::cell, 3, velocity},
+                                   {"pressure", Centering::cell, 1, p},
+                                   {"vorticity", Centering::cell, 3, vorticity}};
+  std::vector<double> c;
+  if (fraction) {
+    ReadArray f(fraction);
+    c.assign(f.data(), f.data() + cells.size());
+    fields.push_back({"volume_fraction", Centering::cell, 1, c});
+  }
   out.cartesian("eulerian", layout.grid(), layout.cell_block(), fields);
 }
 

@@ -154,4 +154,9 @@ ScopedPetscOptions& ScopedPetscOptions::operator=(ScopedPetscOptions&& other) no
   return *this;
 }
 
+Options scene_options(const Scene& scene) {
+  if (const SolverBlock* block = scene.solver("eulerian")) return block->options;
+  return default_options(option_schema());
+}
+
 }  // namespace parallax::eulerian

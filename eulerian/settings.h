@@ -6,11 +6,14 @@
 #include <vector>
 
 #include "core/options.h"
+#include "core/scene.h"
 #include "eulerian/poisson.h"
 
 namespace parallax::eulerian {
 
 OptionSchema option_schema();
+// The scene's options of the eulerian solver (solvers: eulerian:), or the defaults.
+Options scene_options(const Scene& scene);
 
 struct Settings {
   PoissonMethod poisson = PoissonMethod::multigrid;

@@ -24,11 +24,6 @@ namespace {
 // Above this Courant number the Adams–Bashforth 2 convection is not held by viscous damping.
 constexpr double max_courant = 1.0;
 
-Options scene_options(const Scene& scene) {
-  if (const SolverBlock* block = scene.solver("eulerian")) return block->options;
-  return default_options(option_schema());
-}
-
 // With bodies and a level's spacing h: cells of size h in the refined block, growing away from it
 // (core/grid.h), the counts multiples of 16 for the multigrid.
 CartesianGrid body_grid(const Scene& scene, double h, const Settings& s) {
@@ -78,8 +73,8 @@ class EulerianSolver : public Solver {
 
   bool distributed(const Scene&) const override { return true; }
   Support supports(const Scene& scene) const override {
-    if (scene.domain.has(BoundaryKind::free_surface)) {
-      return Support::no("a free surface needs the volume-of-fluid layer, not built yet");
+    if (scene.initial_as<StandingWaveState>()) {
+      return Support::no("a standing wave needs the fluid above it ('fluid.above')");
     }
     const Settings s = Settings::from(scene_options(scene));
     if (!scene.bodies.empty()) {
@@ -234,21 +229,10 @@ class EulerianSolver : public Solver {
     for (int a = 0; a < layout_->dim(); ++a) {
       if (!g.is_uniform(a)) return std::nullopt;
     }
-    std::array<Vec, 3> at;
-    for (int d = 0; d < 3; ++d) {
-      at[d] = Vec::Constant(0.5);
-      at[d][d] = 0.0;  // component d on the faces normal to axis d
-    }
-    return at;
+    return mac_staggering();
   }
 
-  ResolutionInfo resolution() const override {
-    ResolutionInfo r;
-    for (int a = 0; a < layout_->dim(); ++a) r.cells.push_back(layout_->axis(a).n());
-    r.unknowns = layout_->cell_count();
-    r.h = layout_->grid().min_width();
-    return r;
-  }
+  ResolutionInfo resolution() const override { return grid_resolution(*layout_); }
 
   Metrics metrics() const override {
     const StepStatistics& st = stepper_->statistics();

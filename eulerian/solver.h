@@ -58,6 +58,11 @@
 // maximum moves with its step (59k cells: 0.995 at dt = 0.00025, about 0.979 at 0.000125): its
 // 0.993 at dt = 0.00025 on 22.5k cells, inside the band, is not converged.
 //
+// Two phases (a scene with `fluid.above` or a `free_surface` side): eulerian/factory.cpp hands the
+// scene to the free-surface solver (free_surface_solver.h, two_phase.h), the liquid's volume
+// fraction by geometric VOF (vof.h) and the variable-density projection; this file's solver is the
+// single-phase one.
+//
 // References: Harlow & Welch 1965, Phys. Fluids 8:2182; Kim & Moin 1985, J. Comput. Phys. 59:308;
 // Brown, Cortez & Minion 2001, J. Comput. Phys. 168:464; Verstappen & Veldman 2003, J. Comput.
 // Phys. 187:343; Guermond, Minev & Shen 2006, Comput. Methods Appl. Mech. Engrg. 195:6011.
@@ -67,6 +72,7 @@
 
 namespace parallax::eulerian {
 
+// The single-phase solver (factory.cpp dispatches between it and the free-surface one).
 std::unique_ptr<Solver> make_solver();
 
 }  // namespace parallax::eulerian

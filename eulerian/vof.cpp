@@ -43,18 +43,36 @@ DmHandle fraction_dm(const Layout& layout) {
 double fraction_in(const std::function<double(const Vec&)>& inside, const Vec& lo, const Vec& hi,
                    int dim, int depth) {
   const int corners = 1 << dim;
+  double phi[8];
   int wet = 0;
   for (int c = 0; c < corners; ++c) {
     Vec x = lo;
     for (int a = 0; a < dim; ++a) {
       if (c & (1 << a)) x[a] = hi[a];
     }
-    if (inside(x) < 0.0) ++wet;
+    phi[c] = inside(x);
+    if (phi[c] < 0.0) ++wet;
   }
   const Vec centre = 0.5 * (lo + hi);
-  const bool centre_wet = inside(centre) < 0.0;
+  const double phi_c = inside(centre);
+  const bool centre_wet = phi_c < 0.0;
   if ((wet == corners && centre_wet) || (wet == 0 && !centre_wet)) return wet == 0 ? 0.0 : 1.0;
-  if (depth == 0) return centre_wet ? 1.0 : 0.0;
+  if (depth == 0) {
+    // The function taken as linear over the box: its mean slope along each axis from the
+    // corners, its value at the centre; the share below zero is then a plane's (exact for one).
+    plic::Normal m{0.0, 0.0, 0.0};
+    double alpha = -phi_c;
+    for (int a = 0; a < dim; ++a) {
+      double rise = 0.0;
+      for (int c = 0; c < corners; ++c) {
+        if (c & (1 << a)) rise += phi[c] - phi[c & ~(1 << a)];
+      }
+      m[a] = rise / (corners / 2);  // the change across the box along a
+      alpha += 0.5 * m[a];
+    }
+    if (std::abs(m[0]) + std::abs(m[1]) + std::abs(m[2]) == 0.0) return centre_wet ? 1.0 : 0.0;
+    return plic::volume(m, alpha);
+  }
   double sum = 0.0;
   for (int c = 0; c < corners; ++c) {
     Vec a_lo = lo, a_hi = centre;

@@ -31,8 +31,9 @@
 namespace parallax::eulerian {
 
 // The fraction of the box [lo, hi] where inside(x) < 0, by bisecting the box where the function
-// changes sign at its corners, `depth` times at most (its error is of the order of the interface's
-// length times (w / 2^depth)^2 in 2D).
+// changes sign at its corners or centre, `depth` times at most, the last boxes cut by the plane of
+// the function's linear part (exact for a plane; for a curved interface the error falls as the
+// curvature times the last boxes' width squared).
 double sampled_fraction(const std::function<double(const Vec&)>& inside, const Vec& lo,
                         const Vec& hi, int dim, int depth = 8);
 
@@ -48,6 +49,9 @@ class VolumeOfFluid {
   double stable_dt(const double* u_local) const;
 
   PetscVec fraction() const { return c_; }
+  // c on the ghosted box (two layers, mirrored across walls), current after every change.
+  PetscVec fraction_local() const { return c_local_; }
+  const IndexBox& ghost_box() const { return ghosted_; }
   double liquid_volume() const;         // sum of c V over the domain
   std::array<double, 2> range() const;  // min and max of c
   // L1 distance to another fraction field of the same layout: sum |c - other| V.

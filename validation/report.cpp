@@ -161,6 +161,22 @@ void draw_dissipation_figure(SceneReport& r, const ReportOptions& o) {
   }
 }
 
+// A standing wave's amplitude histories over Prosperetti's.
+void draw_standing_wave_figure(SceneReport& r, const ReportOptions& o) {
+  if (!r.scene.initial_as<StandingWaveState>() || !o.figures) return;
+  const std::string name = r.scene.name + "_amplitude.png";
+  std::vector<std::string> args = {(o.out / name).string()};
+  for (const auto& [solver, runs] : r.runs) {
+    for (const auto& run : runs) {
+      if (std::filesystem::exists(run.dir / "monitor.csv")) args.push_back(run.dir.string());
+    }
+  }
+  if (args.size() > 1 && draw_figures("standing_wave_figure.py", args) &&
+      std::filesystem::exists(o.out / name)) {
+    r.figures.push_back(name);
+  }
+}
+
 // The report's runs as bench rows (one repeat each), so that bench's figure script draws them.
 void draw_scene_figures(SceneReport& r, const ReportOptions& o) {
   std::vector<BenchRow> rows;
@@ -186,6 +202,7 @@ void draw_scene_figures(SceneReport& r, const ReportOptions& o) {
   }
   draw_spectra_figure(r, o);
   draw_dissipation_figure(r, o);
+  draw_standing_wave_figure(r, o);
 }
 
 // The scene's sweeps, in a full report: run (or read with --from) into sweeps/<scene>/<name>, their

@@ -591,6 +591,22 @@ std::vector<KeyRun> runs() {
                << file;
          }
        }});
+  // A standing wave under a lighter fluid (fluid.above), twice the amplitude and the level moved:
+  // the surface's cos(kx) mode starts at a (the cells' exact shares of the liquid), the water's
+  // volume stays that of the level's layer.
+  r.push_back({.name = "standing_wave",
+               .scene = "viscous-standing-wave",
+               .solver = "eulerian",
+               .sets = {"solvers.eulerian.levels.0={cells: [16, 32]}", "time.end=0.2",
+                        "initial.standing_wave.amplitude=0.02", "initial.standing_wave.level=0.1",
+                        "fluid.above.density=2.0", "fluid.above.viscosity=0.005"},
+               .check = [](const fs::path& dir) {
+                 const Monitor m = read_monitor(dir / "monitor.csv");
+                 EXPECT_NEAR(m.rows.at(0).at(m.column("surface_amplitude")), 1.0, 1e-3);
+                 const Summary s = read_summary(dir / "summary.json");
+                 EXPECT_LT(s.metrics.at("liquid_volume_error"), 1e-12);
+                 EXPECT_TRUE(s.metrics.count("amplitude_error_max"));
+               }});
   // The shear layer at twice the speed: |u| = U tanh(...) at the start, up to the small sine.
   r.push_back({.name = "shear_layer",
                .scene = "shear-layer-thin",

@@ -34,6 +34,11 @@ void expect_same_metrics(const std::string& scene, const std::string& args, cons
   mpi_testing::expect_same_metrics(
       one, two, relative, scene + ": ",
       [&](const std::string& name, double a, double b) {
+        // Round-off of the volume of fluid (~1e-15), bounded on both rather than equal.
+        if (name == "liquid_volume_error" || name == "volume_fraction_overshoot") {
+          EXPECT_LE(std::max(a, b), 1e-12) << name;
+          return true;
+        }
         if (name != "divergence_max") return false;
         // The largest residual of the Poisson solves at their stopping point (~1e-11): another
         // decomposition sums in another order, so CG stops at another residual under the same
@@ -57,6 +62,9 @@ TEST(EulerianMpi, TwoRanksGiveTheMetricsOfOne) {
   expect_same_metrics("cylinder-dfg-2d1",
                       "--level 0 --set time.end=1 --set solvers.eulerian.cut_cells=false", "mg");
   expect_same_metrics("cylinder-dfg-2d1", "--level 0 --set time.end=1", "cut", true);
+  // Two phases: the VOF's sweeps read two ghost layers across the ranks' edges; the variable-
+  // density solve is BoomerAMG's, another hierarchy on another partition.
+  expect_same_metrics("viscous-standing-wave", "--level 0 --set time.end=0.5", "vof", true);
 }
 
 // --- Restarts across rank counts ---------------------------------------------------------------

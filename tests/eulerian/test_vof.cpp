@@ -158,6 +158,36 @@ VecHandle copy_of(PetscVec v) {
   return c;
 }
 
+TEST(VolumeOfFluid, SampledFractionsOfAPlaneAndADisc) {
+  // A tilted plane: exact at any depth (the last boxes are cut by the function's own plane).
+  auto plane = [](const Vec& x) { return 0.3 * x[0] + x[1] - 0.55; };
+  const Vec lo(0.2, 0.4, 0.0), hi(0.3, 0.5, 0.0);
+  const double exact = plic::volume({0.03, 0.1, 0.0}, 0.55 - 0.3 * 0.2 - 0.4);
+  for (int depth : {0, 3, 6}) {
+    EXPECT_NEAR(sampled_fraction(plane, lo, hi, 2, depth), exact, 1e-15) << depth;
+  }
+  // A disc's area from the cells of a grid: the error falls four times per level of depth.
+  auto area = [](int depth) {
+    const int n = 16;
+    double sum = 0.0;
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        const Vec lo(double(i) / n, double(j) / n, 0.0),
+            hi(double(i + 1) / n, double(j + 1) / n, 0.0);
+        sum += sampled_fraction([](const Vec& x) { return (x - Vec(0.5, 0.5, 0.0)).norm() - 0.3; },
+                                lo, hi, 2, depth) /
+               (n * n);
+      }
+    }
+    return std::abs(sum / (std::numbers::pi * 0.09) - 1.0);
+  };
+  const double e2 = area(2), e3 = area(3), e4 = area(4);
+  std::printf("disc area error: depth 2 %.2e, 3 %.2e, 4 %.2e\n", e2, e3, e4);
+  // Measured 2.49e-4, 5.60e-5, 1.33e-5: second order in the last boxes' width.
+  EXPECT_GT(e2 / e3, 3.5);
+  EXPECT_GT(e3 / e4, 3.5);
+}
+
 TEST(VolumeOfFluid, APlaneMovesExactly) {
   // An interface x = 0.3 + t carried at u = 1 through a periodic box: every cell's c is the
   // exact share of the translated slab, for any fraction of a cell per step.

@@ -1,0 +1,119 @@
+#pragma once
+// Two immiscible fluids on the MAC grid, the liquid's volume fraction c carried by geometric VOF
+// (vof.h): a free surface with the lighter fluid above it (fluid.above, air by default). One step
+// from t^n (Chorin's projection with a variable density; the pressure is the full one, in Pa):
+//   c^{n+1}          VOF advection by u^n (conservative, bounded for sum |u| dt / w <= 1/2)
+//   u* = u^n + dt [-N* + V* + g - beta G p^n]   N* the Adams–Bashforth 2 convection
+//                    (advection.h), V* the Adams–Bashforth 2 of the viscous stress,
+//                    (1 / rho_f) div(2 mu D(u^n)) from c^n, beta = 1 / rho_f at
+//                    c^{n+1/2} = (c^n + c^{n+1}) / 2
+//   M_beta dp = -V D u* / dt (poisson.h), u^{n+1} = u* - dt beta G dp, p^{n+1} = p^n + dp
+// The increment form solves for the small change of the pressure each step; the hydrostatic
+// part, 1e4 Pa under a metre of water, is solved once at the start (a full-pressure solve would
+// ask the residual for round-off relative to it).
+// with rho_f = rho_g + (rho_l - rho_g) c_f, c_f the mean of the face's two cells (the harmonic
+// mean of 1 / rho, second order across a layered interface), mu = mu_g + (mu_l - mu_g) c in the
+// cells and the harmonic mean of the cells around each edge for the shear stress (so that
+// mu_edge / rho_f stays of the order of the fluids' kinematic viscosities where an edge touches
+// the liquid and the face only the gas: the arithmetic mean gives rho_l / (2 rho_g) times more,
+// and the explicit step that much smaller). The convection is the non-conservative u . grad u,
+// which a small-amplitude wave holds; the violent surge of a dam break at density ratio 1000
+// needs momentum carried with the VOF fluxes (Rudman 1998), not built yet.
+// Stable steps: the VOF's and the advective CFL, the explicit AB2 diffusion 1 / (4 nu_eff
+// sum 1/h^2), and the explicit coupling of the surface and gravity, omega_max dt <= 1 with
+// omega_max = sqrt(g pi / h) the shortest gravity wave the grid holds.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/checkpoint.h"
+#include "core/scene.h"
+#include "core/solver.h"
+#include "eulerian/advection.h"
+#include "eulerian/boundary.h"
+#include "eulerian/layout.h"
+#include "eulerian/poisson.h"
+#include "eulerian/settings.h"
+#include "eulerian/vof.h"
+
+namespace parallax::eulerian {
+
+// The two fluids' properties: densities and dynamic viscosities (mu = rho nu).
+struct TwoFluids {
+  double rho_l = 1000.0, rho_g = 1.2, mu_l = 0.0, mu_g = 0.0;
+  static TwoFluids from(const Scene& scene);
+  bool viscous() const { return mu_l > 0.0 || mu_g > 0.0; }
+  double density(double c) const { return rho_g + (rho_l - rho_g) * c; }
+  double viscosity(double c) const { return mu_g + (mu_l - mu_g) * c; }
+};
+
+struct TwoPhaseStatistics {
+  long steps = 0;
+  int poisson_iterations = 0, poisson_iterations_max = 0;
+  long poisson_iterations_sum = 0;
+  double divergence = 0.0, divergence_max = 0.0;  // max h |D u| / U after the projection
+};
+
+class TwoPhaseStepper {
+ public:
+  TwoPhaseStepper(const Scene& scene, const Layout& layout, const BoundaryConditions& bc,
+                  const Settings& settings);
+
+  // c from the scene's initial state (standing_wave, column, hydrostatic), the fluids at rest.
+  void initialise();
+  void advance(double dt);
+  // The smallest of the bounds above, for the state now; `cfl` scales the advective one.
+  double stable_dt(double cfl) const;
+
+  double time() const { return t_; }
+  PetscVec velocity_local() const { return u_local_; }
+  PetscVec pressure() const { return p_; }  // Pa
+  const VolumeOfFluid& vof() const { return vof_; }
+  const TwoFluids& fluids() const { return fluids_; }
+  const TwoPhaseStatistics& statistics() const { return stats_; }
+  double max_velocity() const;
+  // sum over the faces of rho_f |u|^2 V_f / 2 (J, per unit depth in 2D)
+  double kinetic_energy() const;
+  // The cos(kx) mode of the surface's height, from c: (2 / (L_x L_z)) sum c cos(k x) V / sinc(k
+  // dx / 2) (exact for a cell-averaged cosine on a uniform grid).
+  double surface_mode(double wavelength) const;
+  std::vector<Term> terms() const;
+  // max over the faces of the largest mu acting on the face (cells, edges) over rho_f (m^2/s).
+  double largest_viscous_diffusivity() const;
+
+  void save(Checkpoint& c) const;
+  void load(const Checkpoint& c);
+
+ private:
+  void refresh(double t);
+  // out += dt [(1 + r/2) V^n - (r/2) V^{n-1}] on the momentum faces, V from c_old_local_.
+  void add_viscous(double dt, double* out);
+  void viscous_stress(const double* u, const double* c, std::vector<double>& out) const;
+  // beta = 1 / rho_f on every face of the ghosted face array, from the mean of two fractions.
+  void face_coefficient(const double* c_old, const double* c_new, double* beta) const;
+  // out += scale beta G p on the momentum and outflow faces (p = 0 beyond an outflow).
+  void add_pressure_gradient(PetscVec p, const double* beta, double scale, double* out) const;
+  // The projection of u_local_ (u*, boundary values set): M_beta dp = -V D u* / dt into u_,
+  // p_ += dp; returns the iterations.
+  int project(double dt, double tolerance);
+  void measure();  // the divergence of the state
+
+  const Scene& scene_;
+  const Layout& layout_;
+  const BoundaryConditions& bc_;
+  Settings settings_;
+  TwoFluids fluids_;
+  VolumeOfFluid vof_;
+  Advection advection_;
+  std::unique_ptr<VariablePoisson> poisson_;
+  Vec gravity_ = Vec::Zero();
+  VecHandle u_, u_local_, tendency_, beta_local_;
+  VecHandle p_, dp_, rhs_, div_;
+  VecHandle c_old_local_;                             // c^n on the VOF's ghosted box
+  std::vector<double> viscous_now_, viscous_before_;  // V^n, V^{n-1} on the owned faces
+  double t_ = 0.0, previous_dt_ = 0.0, velocity_scale_ = 1.0;
+  TwoPhaseStatistics stats_;
+};
+
+}  // namespace parallax::eulerian
