@@ -63,16 +63,15 @@ std::function<double(const Vec&, const Vec&)> initial_fraction(const Scene& scen
   };
 }
 
-// mu on the edge whose cell above along both axes is c0: the harmonic mean of its four cells (zero
-// where one of them is inviscid).
+// mu on the edge whose cell above along both axes is c0: the harmonic mixture at the mean c of its
+// four cells, 1 / mu = c / mu_l + (1 - c) / mu_g (the effective viscosity of layers sheared
+// along their interface; zero when one fluid is inviscid and both are present).
 double edge_viscosity(const TwoFluids& f, const double* c, long c0, long cd, long ca) {
-  double inverse = 0.0;
-  for (long n : {c0, c0 - cd, c0 - ca, c0 - cd - ca}) {
-    const double m = f.viscosity(c[n]);
-    if (m <= 0.0) return 0.0;
-    inverse += 1.0 / m;
-  }
-  return 4.0 / inverse;
+  const double ce = 0.25 * (c[c0] + c[c0 - cd] + c[c0 - ca] + c[c0 - cd - ca]);
+  if (ce >= 1.0) return f.mu_l;
+  if (ce <= 0.0) return f.mu_g;
+  if (f.mu_l <= 0.0 || f.mu_g <= 0.0) return 0.0;
+  return 1.0 / (ce / f.mu_l + (1.0 - ce) / f.mu_g);
 }
 
 }  // namespace

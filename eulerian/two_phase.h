@@ -1,7 +1,7 @@
 #pragma once
 // Two immiscible fluids on the MAC grid, the liquid's volume fraction c carried by geometric VOF
 // (vof.h): a free surface with the lighter fluid above it (fluid.above, air by default). One step
-// from t^n (Chorin's projection with a variable density; the pressure is the full one, in Pa):
+// from t^n (an incremental projection with a variable density; the pressure in Pa):
 //   c^{n+1}          VOF advection by u^n (conservative, bounded for sum |u| dt / w <= 1/2)
 //   u* = u^n + dt [-N* + V* + g - beta G p^n]   N* the Adams–Bashforth 2 convection
 //                    (advection.h), V* the Adams–Bashforth 2 of the viscous stress,
@@ -11,14 +11,21 @@
 // The increment form solves for the small change of the pressure each step; the hydrostatic
 // part, 1e4 Pa under a metre of water, is solved once at the start (a full-pressure solve would
 // ask the residual for round-off relative to it).
-// with rho_f = rho_g + (rho_l - rho_g) c_f, c_f the mean of the face's two cells (the harmonic
-// mean of 1 / rho, second order across a layered interface), mu = mu_g + (mu_l - mu_g) c in the
-// cells and the harmonic mean of the cells around each edge for the shear stress (so that
-// mu_edge / rho_f stays of the order of the fluids' kinematic viscosities where an edge touches
-// the liquid and the face only the gas: the arithmetic mean gives rho_l / (2 rho_g) times more,
-// and the explicit step that much smaller). The convection is the non-conservative u . grad u,
-// which a small-amplitude wave holds; the violent surge of a dam break at density ratio 1000
-// needs momentum carried with the VOF fluxes (Rudman 1998), not built yet.
+// rho_f = rho_g + (rho_l - rho_g) c_f with c_f the mean of the face's two cells (so beta is the
+// harmonic mean of 1 / rho, second order across a layered interface); in the cells, for the
+// normal stress, mu = mu_g + (mu_l - mu_g) c; on the edges, for the shear stress, the harmonic
+// mixture 1 / mu = c_e / mu_l + (1 - c_e) / mu_g at the mean c_e of the edge's cells, the
+// effective viscosity of layers sheared along their interface. It also keeps mu_e / rho_f of the
+// order of the fluids' kinematic viscosities where an edge touches the liquid and the face only
+// the gas (an arithmetic mean there gives rho_l / (2 rho_g) times more, and the explicit step that
+// much smaller). On the viscous standing wave the arithmetic mixture in the cells with the
+// harmonic mean over an edge's cells converged at order 1.86 (errors 0.067, 0.0175, 0.0051 of a0
+// at 32, 64, 128 cells per wavelength), the harmonic mixture at 2.38 (0.075, 0.0167, 0.0028).
+// The convection is the non-conservative u . grad u, which a small-amplitude wave holds; a dam
+// break at density ratio 833 runs at L/20 (front 17 % ahead of the experiments, like SPH's and
+// interFoam's) but blows up at L/50 when the surge meets the far wall, and Gerstner's wave under
+// air within two periods: those need momentum carried with the VOF's mass fluxes (Rudman 1998),
+// not built yet.
 // Stable steps: the VOF's and the advective CFL, the explicit AB2 diffusion 1 / (4 nu_eff
 // sum 1/h^2), and the explicit coupling of the surface and gravity, omega_max dt <= 1 with
 // omega_max = sqrt(g pi / h) the shortest gravity wave the grid holds.

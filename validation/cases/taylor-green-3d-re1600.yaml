@@ -71,6 +71,11 @@ checks:
     order: 1.9
     open: "issue 27's second order on the laminar part - measured 1.74 over 64^3, 128^3 and 160^3 (1.51 from 32^3 to 64^3, 1.72 to 128^3, 1.84 to 160^3): at t = 3 the flow has left the coarser grids' asymptotic range and the order rises towards 2; at t = 1 it is 2.00 and 2.04"
     about: "the enstrophy's largest relative error against the DNS over t <= 3, where the vortex is still laminar"
+  - metric: enstrophy_error_laminar
+    solver: sph
+    levels: [0, 1, 2]
+    order: 1.0
+    about: "SPH's enstrophy (the curl of the renormalised kernel gradient, sph/vorticity.h) against the DNS over t <= 3 - guards the measured first order, 0.695, 0.380, 0.161 at 16^3, 32^3, 64^3 particles (fitted 1.06): its own dissipation, 88 % of -dE/dt at the peak at 64^3 (numerical_dissipation_at_peak), takes the enstrophy down with the energy"
   - metric: kinetic_energy_at_t5
     solver: eulerian
     levels: [0]

@@ -30,13 +30,12 @@ checks:
     solver: eulerian
     levels: [1]
     below: 0.01
-    open: "issue 26's 1 % of the initial amplitude over 5 periods at 64 cells per wavelength - measured 0.0175 (0.0672 at 32, 0.0051 at 128), the largest at the trough near t = 1.3 s: the computed wave is damped less than Prosperetti's (its peaks stand higher, its phase keeps), so the 1 % is reached near 100 cells per wavelength"
+    open: "issue 26's 1 % of the initial amplitude over 5 periods at 64 cells per wavelength - measured 0.0167 (0.0753 at 32, 0.0028 at 128), the largest at a crest (t = 1.74 s at 32 and 64 cells, 0.73 s at 128): the computed wave is damped less than Prosperetti's (its peaks stand higher, its phase keeps), and the 1 % is reached near 80 cells per wavelength"
     about: the largest |a(t) - a_Prosperetti(t)| / a0 over the run, a(t) the cos(kx) mode of the liquid's height from the volume fraction
   - metric: amplitude_error_max
     solver: eulerian
     order: 1.9
-    open: "issue 26's second order - measured 1.86 fitted over 32, 64 and 128 cells per wavelength (1.94, then 1.79); suspected, not shown: the viscosity near the surface - arithmetic in c within a cell, harmonic over the cells of an edge - which the under-damping points to"
-    about: the convergence of the amplitude history, 32 to 128 cells per wavelength (the quick report - 32 and 64)
+    about: "issue 26 - second order: the amplitude history's largest error converges at 2.38 fitted over 32, 64 and 128 cells per wavelength (2.17, then 2.59; the quick report's 32 and 64 give 2.17). With the arithmetic mixture of the viscosity in the edges' cells it was 1.86 (eulerian/two_phase.h)"
   - metric: liquid_volume_error
     solver: eulerian
     kind: residual
