@@ -235,7 +235,7 @@ void VolumeOfFluid::advect(const double* u_local, double dt) {
   }
   const int dim = layout_.dim();
   for (int s = 0; s < dim; ++s) {
-    sweep(static_cast<int>((steps_ + s) % dim), u_local, dt);
+    sweep(steps_ % 2 == 0 ? s : dim - 1 - s, u_local, dt);
     {
       WriteArray c(c_);
       std::copy(next_.begin(), next_.end(), c.data());

@@ -11,7 +11,8 @@
 //    the sweep's share of c div u. Summed over the sweeps these terms are c_c dt div u, zero for a
 //    solenoidal velocity: the liquid's volume is conserved to the divergence's tolerance and the
 //    round-off, and c stays in [0, 1] for sum_a |u_a| dt / w_a <= 1/2 (their §3). The sweeps'
-//    order turns with every step (xy, yx; xyz, yzx, zxy).
+//    order reverses with every step (xy, yx; xyz, zyx: Strang's symmetric splitting over two
+//    steps, and a flow uniform along z sweeps in 3D as in 2D).
 //    Why split rather than unsplit: the split sweeps are exactly conservative and bounded with a
 //    one-dimensional flux per face, where the unsplit geometric schemes (Rider & Kothe 1998) need
 //    the corner fluxes and a polygon clipping per face, in 3D a polyhedron's.

@@ -161,6 +161,31 @@ TEST(Cli, ExactRunWritesTheOutputLayout) {
   EXPECT_NEAR(s.groups.at("kA"), 0.3, 1e-12);
 }
 
+// A flow that blows up between monitor rows, its stable step collapsing (Gerstner's wave under air
+// in the two-phase Eulerian solver, whose non-conservative convection cannot hold the density
+// ratio 833: eulerian/two_phase.h) stops unstable with its reason, keeping the fields written
+// before the blow-up.
+TEST(Cli, ABlownUpFlowStopsUnstableAndKeepsItsEarlierFields) {
+  const auto dir = fresh("blow_up");
+  const Result r = parallax("run " + scene("gerstner-deep") +
+                            " --solver eulerian --quiet --set 'domain.box=[[0.0, -1.0], [1.0, "
+                            "0.5]]' --set 'fluid.above={density: 1.2}' --set "
+                            "'solvers.eulerian.levels=[{cells: [32, 48]}]' --out " +
+                            dir.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("the stable time step fell to"), std::string::npos) << r.output;
+  const Summary s = read_summary(dir / "summary.json");
+  EXPECT_EQ(s.status, "unstable");
+  EXPECT_GT(s.time, 0.8);
+  EXPECT_LT(s.time, 2.0);
+  std::ifstream xdmf(dir / "fields.xdmf");
+  std::stringstream text;
+  text << xdmf.rdbuf();
+  for (const char* t : {"Time Value=\"0\"", "Time Value=\"0.4\"", "Time Value=\"0.8\""}) {
+    EXPECT_NE(text.str().find(t), std::string::npos) << t;
+  }
+}
+
 TEST(Cli, InterruptedRunKeepsItsWorkAndRestarts) {
   const auto dir = fresh("signal");
   const std::string args = "run " + scene("taylor-green-2d") +
