@@ -73,6 +73,8 @@ const std::vector<std::string>& metric_names() {
       // the Eulerian volume of fluid: the liquid's volume change (relative), how far c left [0, 1],
       // and a standing wave's amplitude against Prosperetti's (core/analytic/standing_wave.h)
       "liquid_volume_error", "volume_fraction_overshoot", "amplitude_error_max",
+      // a drop at rest: the pressure jump against Laplace's and the spurious currents u mu / sigma
+      "laplace_pressure_error", "capillary_number_max",
       // the doubly periodic shear layer: its vortices, spurious ones included
       "vortex_count",
       // the run loop: the largest step over the solver's stable step (above 1 only beyond bounds)

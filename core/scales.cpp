@@ -37,6 +37,12 @@ double velocity_scale(const Scene& s) {
   if (const auto* w = s.initial_as<StandingWaveState>()) {
     return w->amplitude * std::sqrt(s.gravity->norm() * 2.0 * std::numbers::pi / w->wavelength);
   }
+  // A drop at rest: the capillary speed sigma / mu of the liquid, else sqrt(sigma / (rho R)).
+  if (const auto* drop = s.initial_as<DropState>(); drop && s.fluid.surface_tension) {
+    const double sigma = *s.fluid.surface_tension;
+    return s.fluid.viscous() ? sigma / (s.fluid.density * *s.fluid.viscosity)
+                             : std::sqrt(sigma / (s.fluid.density * drop->radius));
+  }
   if (s.initial_as<PoiseuilleState>()) {
     const double h = s.domain.length(1);
     return std::abs((*s.body_force)[0]) * h * h / (8.0 * *s.fluid.viscosity);
@@ -57,6 +63,7 @@ double length_scale(const Scene& s) {
   if (s.initial_as<ShearLayerState>()) return s.domain.length(0);
   if (const auto* w = s.initial_as<GerstnerState>()) return w->wavelength;
   if (const auto* w = s.initial_as<StandingWaveState>()) return w->wavelength;
+  if (const auto* drop = s.initial_as<DropState>()) return 2.0 * drop->radius;
   if (!s.bodies.empty()) return 2.0 * s.bodies.front().radius;
   if (s.initial_as<HydrostaticState>() || s.initial_as<ColumnState>()) return fluid_height(s);
   for (int s_ = 0; s_ < 2 * s.domain.dim; ++s_) {

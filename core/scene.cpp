@@ -35,8 +35,8 @@ const char* check_kind_name(CheckKind kind) {
 
 const char* initial_name(const InitialState& s) {
   static const char* names[] = {
-      "rest",   "taylor_green", "gerstner",    "poiseuille",      "hydrostatic",
-      "column", "turbulence",   "shear_layer", "taylor_green_3d", "standing_wave"};
+      "rest",       "taylor_green", "gerstner",        "poiseuille",    "hydrostatic", "column",
+      "turbulence", "shear_layer",  "taylor_green_3d", "standing_wave", "drop"};
   return names[s.index()];
 }
 

@@ -24,10 +24,11 @@ struct UpperFluid {
 };
 
 struct Fluid {
-  double density = 1.0;               // kg/m^3
-  std::optional<double> viscosity;    // kinematic, m^2/s; absent or zero: inviscid
-  std::optional<double> sound_speed;  // m/s; weakly compressible solvers only
-  std::optional<UpperFluid> above;    // given: the scene has two phases (fluid.above)
+  double density = 1.0;                   // kg/m^3
+  std::optional<double> viscosity;        // kinematic, m^2/s; absent or zero: inviscid
+  std::optional<double> sound_speed;      // m/s; weakly compressible solvers only
+  std::optional<UpperFluid> above;        // given: the scene has two phases (fluid.above)
+  std::optional<double> surface_tension;  // N/m, on the surface between the two phases
   bool viscous() const { return viscosity && *viscosity > 0.0; }
   // The fluid above, as given or air.
   UpperFluid upper() const;
@@ -95,7 +96,11 @@ struct HydrostaticState {
 };  // rest, filled to this depth above the floor
 struct ColumnState {
   Vec lo = Vec::Zero(), hi = Vec::Ones();
-};                          // a resting column (dam break)
+};                  // a resting column (dam break)
+struct DropState {  // a drop (a sphere in 3D) of the liquid at rest in the fluid above
+  Vec center = Vec::Zero();
+  double radius = 0.1;
+};
 struct StandingWaveState {  // at rest below y = level + amplitude cos(2 pi x / wavelength)
   double level = 0.0, amplitude = 0.01, wavelength = 1.0;
 };
@@ -121,7 +126,7 @@ struct TaylorGreen3DState {
 
 using InitialState = std::variant<RestState, TaylorGreenState, GerstnerState, PoiseuilleState,
                                   HydrostaticState, ColumnState, TurbulenceState, ShearLayerState,
-                                  TaylorGreen3DState, StandingWaveState>;
+                                  TaylorGreen3DState, StandingWaveState, DropState>;
 const char* initial_name(const InitialState& s);
 
 struct TimeControl {

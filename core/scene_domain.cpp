@@ -8,7 +8,7 @@
 namespace parallax::scene_parse {
 
 Fluid fluid(const YamlNode& node) {
-  node.only_keys({"density", "viscosity", "sound_speed", "above"});
+  node.only_keys({"density", "viscosity", "sound_speed", "above", "surface_tension"});
   Fluid f;
   f.density = node.require("density").positive();
   if (const auto nu = node.get("viscosity"); nu && !nu->is_null()) f.viscosity = nu->non_negative();
@@ -26,6 +26,10 @@ Fluid fluid(const YamlNode& node) {
       u.viscosity = nu->non_negative();
     }
     f.above = u;
+  }
+  if (const auto sigma = node.get("surface_tension"); sigma && !sigma->is_null()) {
+    f.surface_tension = sigma->positive();
+    if (!f.above) sigma->fail("surface tension acts between two phases: give 'fluid.above' too");
   }
   return f;
 }

@@ -31,8 +31,8 @@ double tiling_wavelength(const YamlNode& node, const Domain& d, int axes) {
 
 InitialState initial(const YamlNode& node, const Domain& d) {
   const std::vector<std::string> kinds = {
-      "rest",   "taylor_green", "gerstner",    "poiseuille",      "hydrostatic",
-      "column", "turbulence",   "shear_layer", "taylor_green_3d", "standing_wave"};
+      "rest",       "taylor_green", "gerstner",        "poiseuille",    "hydrostatic", "column",
+      "turbulence", "shear_layer",  "taylor_green_3d", "standing_wave", "drop"};
   const std::string kind = node.single_key(kinds, "initial state");
   if (node.is_scalar()) {
     if (kind == "rest") return RestState{};
@@ -98,6 +98,20 @@ InitialState initial(const YamlNode& node, const Domain& d) {
       p.fail("the doubly periodic shear layer is posed on a square box");
     }
     return l;
+  }
+  if (kind == "drop") {
+    p.only_keys({"center", "radius"});
+    DropState drop;
+    drop.center = p.require("center").vec(d.dim);
+    const YamlNode r = p.require("radius");
+    drop.radius = r.positive();
+    for (int a = 0; a < d.dim; ++a) {
+      if (drop.center[a] - drop.radius <= d.lo[a] || drop.center[a] + drop.radius >= d.hi[a]) {
+        r.fail(fmt::format("the drop (radius {}) does not lie inside the box along {}", drop.radius,
+                           "xyz"[a]));
+      }
+    }
+    return drop;
   }
   if (kind == "standing_wave") {
     p.only_keys({"level", "amplitude", "wavelength"});

@@ -52,6 +52,7 @@ inline constexpr Dimension kinematic_viscosity{{0, 2, -1}};
 inline constexpr Dimension pressure{{1, -1, -2}};
 inline constexpr Dimension frequency{{0, 0, -1}};
 inline constexpr Dimension wavenumber{{0, -1, 0}};
+inline constexpr Dimension surface_tension{{1, 0, -2}};
 }  // namespace dim
 
 struct Quantity {

@@ -124,6 +124,8 @@ void add_initial_scales(const Scene& s, QuantityList& q) {
     add_poiseuille_scales(s, q);
   } else if (const auto* h = s.initial_as<HydrostaticState>()) {
     q.add("H", "water depth", dim::length, h->depth);
+  } else if (const auto* drop = s.initial_as<DropState>()) {
+    q.add("R", "drop radius", dim::length, drop->radius);
   } else if (const auto* w = s.initial_as<StandingWaveState>()) {
     q.add("a", "initial amplitude", dim::length, w->amplitude);
     q.add("lambda", "wavelength", dim::length, w->wavelength);
@@ -142,6 +144,9 @@ std::vector<Quantity> scene_quantities(const Scene& scene) {
   q.add("rho", "density", dim::density, scene.fluid.density);
   if (scene.fluid.viscous()) {
     q.add("nu", "kinematic viscosity", dim::kinematic_viscosity, *scene.fluid.viscosity);
+  }
+  if (scene.fluid.surface_tension) {
+    q.add("sigma", "surface tension", dim::surface_tension, *scene.fluid.surface_tension);
   }
   if (scene.fluid.sound_speed) {
     q.add("c0", "speed of sound", dim::velocity, *scene.fluid.sound_speed);

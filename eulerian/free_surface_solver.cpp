@@ -47,11 +47,15 @@ class FreeSurfaceSolver : public Solver {
           "the two-phase solver takes walls, periodic, exact and free-surface sides");
     }
     if (!scene.initial_as<StandingWaveState>() && !scene.initial_as<ColumnState>() &&
-        !scene.initial_as<HydrostaticState>() && !scene.initial_as<GerstnerState>()) {
+        !scene.initial_as<HydrostaticState>() && !scene.initial_as<GerstnerState>() &&
+        !scene.initial_as<DropState>()) {
       return Support::no(
           fmt::format("the two-phase solver starts from 'standing_wave', 'column', "
-                      "'hydrostatic' or 'gerstner', not '{}'",
+                      "'hydrostatic', 'gerstner' or 'drop', not '{}'",
                       initial_name(scene.initial)));
+    }
+    if (scene.fluid.surface_tension && scene.domain.dim != 2) {
+      return Support::no("surface tension's height-function curvature is built in 2D only");
     }
     if (scene.domain.dim != 2 &&
         (scene.initial_as<GerstnerState>() || scene.initial_as<ColumnState>())) {
@@ -207,6 +211,9 @@ class FreeSurfaceSolver : public Solver {
       m["poisson_iterations_max"] = st.poisson_iterations_max;
     }
     if (wave_) m["amplitude_error_max"] = amplitude_error_max_;
+    if (const auto* drop = scene_->initial_as<DropState>(); drop && scene_->fluid.surface_tension) {
+      add_drop_metrics(*drop, m);
+    }
     return m;
   }
 
@@ -262,6 +269,27 @@ class FreeSurfaceSolver : public Solver {
       });
     }
     return l.axis(0).lo() + sum_all(length);
+  }
+
+  // A drop at rest: the pressure jump between its centre and the box's corner against Laplace's
+  // sigma / R (sigma 2 / R in 3D), and the largest velocity in capillary units, u mu_l / sigma.
+  void add_drop_metrics(const DropState& drop, Metrics& m) const {
+    const Layout& l = *layout_;
+    const double sigma = *scene_->fluid.surface_tension;
+    const double laplace = sigma * (l.dim() - 1) / drop.radius;
+    int inside[3] = {0, 0, 0};
+    for (int a = 0; a < l.dim(); ++a) inside[a] = l.axis(a).cell(drop.center[a]);
+    ReadArray p(stepper_->pressure());
+    const IndexBox& owned = l.owned_cells();
+    const Strides at(owned);
+    double p_in = 0.0, p_out = 0.0;
+    for_each(owned, [&](int i, int j, int k) {
+      if (i == inside[0] && j == inside[1] && k == inside[2]) p_in = p[at.at(i, j, k)];
+      if (i == 0 && j == 0 && k == 0) p_out = p[at.at(i, j, k)];
+    });
+    m["laplace_pressure_error"] = std::abs((sum_all(p_in) - sum_all(p_out)) / laplace - 1.0);
+    const double mu = stepper_->fluids().mu_l;
+    if (mu > 0.0) m["capillary_number_max"] = stepper_->max_velocity() * mu / sigma;
   }
 
   double volume_error() const {

@@ -73,8 +73,9 @@ class EulerianSolver : public Solver {
 
   bool distributed(const Scene&) const override { return true; }
   Support supports(const Scene& scene) const override {
-    if (scene.initial_as<StandingWaveState>()) {
-      return Support::no("a standing wave needs the fluid above it ('fluid.above')");
+    if (scene.initial_as<StandingWaveState>() || scene.initial_as<DropState>()) {
+      return Support::no(fmt::format("a {} needs the fluid around it ('fluid.above')",
+                                     initial_name(scene.initial)));
     }
     const Settings s = Settings::from(scene_options(scene));
     if (!scene.bodies.empty()) {

@@ -49,6 +49,9 @@ std::function<double(const Vec&, const Vec&)> initial_fraction(const Scene& scen
   } else if (const auto* h = scene.initial_as<HydrostaticState>()) {
     const double top = scene.domain.lo[1] + h->depth;
     inside = [=](const Vec& x) { return x[1] - top; };
+  } else if (const auto* drop = scene.initial_as<DropState>()) {
+    const DropState ball = *drop;
+    inside = [=](const Vec& x) { return (x - ball.center).norm() - ball.radius; };
   } else if (scene.initial_as<GerstnerState>()) {
     const Gerstner wave = Gerstner::from_scene(scene);
     inside = [wave](const Vec& x) { return x[1] - wave.surface_elevation(x[0], 0.0); };
@@ -98,6 +101,11 @@ TwoPhaseStepper::TwoPhaseStepper(const Scene& scene, const Layout& layout,
   rhs_ = duplicate(p_);
   div_ = duplicate(p_);
   c_old_local_ = duplicate(vof_.fraction_local());
+  if (scene.fluid.surface_tension) {
+    sigma_ = *scene.fluid.surface_tension;
+    kappa_ = duplicate(vof_.fraction());
+    kappa_local_ = duplicate(vof_.fraction_local());
+  }
   if (fluids_.viscous()) {
     viscous_now_.assign(static_cast<std::size_t>(layout.owned_faces().size() * layout.dim()), 0.0);
     viscous_before_ = viscous_now_;
@@ -122,6 +130,11 @@ std::vector<Term> TwoPhaseStepper::terms() const {
   }
   if (scene_.gravity) {
     t.push_back({"gravity", fmt::format("g = ({:g}, {:g}) m/s^2", gravity_[0], gravity_[1])});
+  }
+  if (sigma_) {
+    t.push_back(
+        {"surface tension",
+         fmt::format("sigma = {:g} N/m, balanced-force CSF, height-function curvature", *sigma_)});
   }
   return t;
 }
@@ -258,7 +271,7 @@ void TwoPhaseStepper::face_coefficient(const double* c_old, const double* c_new,
     const long cell = cells.at(i, j, k), f = faces.at(i, j, k) * dim;
     const int idx[3] = {i, j, k};
     for (int d = 0; d < dim; ++d) {
-      // The cell below the face along d: inside the VOF's box (two ghost layers) for every face.
+      // The cell below the face along d: inside the VOF's ghosted box for every face.
       if (idx[d] - 1 < box.lo[d] || idx[d] >= box.hi[d]) {
         beta[f + d] = 1.0 / fluids_.density(0.5 * (c_old[cell] + c_new[cell]));
         continue;
@@ -295,6 +308,11 @@ void TwoPhaseStepper::advance(double dt) {
       advection_.add_explicit(u.data(), dt, tend.data());
     }
     if (fluids_.viscous()) add_viscous(dt, tend.data());
+    if (sigma_) {
+      curvature();
+      ReadArray beta(beta_local_);
+      add_surface_tension(dt, beta.data(), tend.data());
+    }
     if (scene_.gravity) {
       const Strides owned(layout_.owned_faces());
       for (int d = 0; d < dim; ++d) {
@@ -412,6 +430,88 @@ void TwoPhaseStepper::measure() {
   stats_.divergence = max_all(worst) / velocity_scale_;
 }
 
+void TwoPhaseStepper::curvature() {
+  const Layout& l = layout_;
+  {
+    ReadArray c(vof_.fraction_local());
+    WriteArray kappa(kappa_);
+    const Strides at(vof_.ghost_box()), owned(layout_.owned_cells());
+    const double hx = l.axis(0).width(0), hy = l.axis(1).width(0);
+    for_each(layout_.owned_cells(), [&](int i, int j, int k) {
+      const long n = at.at(i, j, k);
+      double& out = kappa[owned.at(i, j, k)];
+      out = NAN;
+      if (c[n] <= 1e-12 || c[n] >= 1.0 - 1e-12) return;
+      // Youngs' normal decides the heights' direction: along y where |dc/dy| >= |dc/dx|.
+      const long sx = at.step[0], sy = at.step[1];
+      double mx = 0.0, my = 0.0;
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          const double w = (2 - std::abs(di)) * (2 - std::abs(dj));
+          mx -= w * di * c[n + di * sx + dj * sy];
+          my -= w * dj * c[n + di * sx + dj * sy];
+        }
+      }
+      const bool vertical = std::abs(my) >= std::abs(mx);
+      const long along = vertical ? sy : sx, across = vertical ? sx : sy;
+      const double h_along = vertical ? hy : hx, h_across = vertical ? hx : hy;
+      // Liquid at the low end of the columns where the normal (minus grad c) points up them.
+      const bool low_full = (vertical ? my : mx) > 0.0;
+      double height[3];
+      for (int m = -1; m <= 1; ++m) {
+        const long base = n + m * across;
+        const double first = c[base - 3 * along], last = c[base + 3 * along];
+        const double full = low_full ? first : last, empty = low_full ? last : first;
+        if (full < 1.0 - 1e-6 || empty > 1e-6) return;  // the column does not close
+        double sum = 0.0;
+        for (int s = -3; s <= 3; ++s) sum += c[base + s * along];
+        height[m + 1] = sum * h_along;
+      }
+      const double d1 = (height[2] - height[0]) / (2.0 * h_across);
+      const double d2 = (height[2] - 2.0 * height[1] + height[0]) / (h_across * h_across);
+      out = -d2 / std::pow(1.0 + d1 * d1, 1.5);
+    });
+  }
+  PX_PETSC(DMGlobalToLocal(vof_.dm(), kappa_, INSERT_VALUES, kappa_local_));
+}
+
+void TwoPhaseStepper::add_surface_tension(double dt, const double* beta, double* out) {
+  const int dim = layout_.dim();
+  ReadArray c(vof_.fraction_local()), kappa(kappa_local_);
+  const Strides cells(vof_.ghost_box()), owned(layout_.owned_faces()), faces(layout_.ghost_faces());
+  const IndexBox& box = vof_.ghost_box();
+  for (int d = 0; d < dim; ++d) {
+    const Axis& ax = layout_.axis(d);
+    const long cd = cells.step[d];
+    for_each(layout_.momentum_faces(d), [&](int i, int j, int k) {
+      const int idx[3] = {i, j, k};
+      const long right = cells.at(i, j, k), left = right - cd;
+      const double jump = c[right] - c[left];
+      if (jump == 0.0) return;
+      // The face's curvature: its two cells' where they have one, else their neighbours' across.
+      double sum = 0.0;
+      int count = 0;
+      for (long n : {left, right}) {
+        if (std::isfinite(kappa[n])) sum += kappa[n], ++count;
+      }
+      if (count == 0) {
+        for (int a = 0; a < dim; ++a) {
+          if (a == d) continue;
+          for (int s = -1; s <= 1; s += 2) {
+            if (idx[a] + s < box.lo[a] || idx[a] + s >= box.hi[a]) continue;
+            for (long n : {left + s * cells.step[a], right + s * cells.step[a]}) {
+              if (std::isfinite(kappa[n])) sum += kappa[n], ++count;
+            }
+          }
+        }
+      }
+      if (count == 0) return;
+      const double force = *sigma_ * (sum / count) * jump / ax.spacing(idx[d]);
+      out[owned.at(i, j, k) * dim + d] += dt * beta[faces.at(i, j, k) * dim + d] * force;
+    });
+  }
+}
+
 double TwoPhaseStepper::largest_viscous_diffusivity() const {
   if (!fluids_.viscous()) return 0.0;
   // The largest mu acting on a face's velocity (its two cells', its edges') over the face's
@@ -456,6 +556,10 @@ double TwoPhaseStepper::stable_dt(double cfl) const {
   if (nu > 0.0) dt = std::min(dt, 1.0 / (4.0 * nu * inverse_h2));
   if (scene_.gravity) {
     dt = std::min(dt, std::sqrt(h_min / (std::numbers::pi * scene_.gravity->norm())));
+  }
+  if (sigma_) {
+    dt = std::min(dt, std::sqrt((fluids_.rho_l + fluids_.rho_g) * h_min * h_min * h_min /
+                                (4.0 * std::numbers::pi * *sigma_)));
   }
   return dt;
 }

@@ -26,9 +26,18 @@
 // interFoam's) but blows up at L/50 when the surge meets the far wall, and Gerstner's wave under
 // air within two periods: those need momentum carried with the VOF's mass fluxes (Rudman 1998),
 // not built yet.
+// Surface tension, built only when the scene gives fluid.surface_tension (2D): the balanced-force
+// continuum surface force (Brackbill, Kothe & Zemach 1992; Francois et al. 2006, J. Comput. Phys.
+// 213:141) sigma kappa_f (c_R - c_L) / delta on each face, beta-weighted and differenced as the
+// pressure gradient is, so that a pressure jump sigma kappa balances it exactly; the curvature by
+// height functions (Cummins, Francois & Kothe 2005; Popinet 2009): in each cut cell the column
+// sums of c over 7 cells along the normal's larger component, in the cell's column and its two
+// neighbours, kappa = -H'' / (1 + H'^2)^(3/2) by central differences, where the columns' ends are
+// full and empty; elsewhere the face takes the curvature of its cut neighbours.
 // Stable steps: the VOF's and the advective CFL, the explicit AB2 diffusion 1 / (4 nu_eff
-// sum 1/h^2), and the explicit coupling of the surface and gravity, omega_max dt <= 1 with
-// omega_max = sqrt(g pi / h) the shortest gravity wave the grid holds.
+// sum 1/h^2), the explicit coupling of the surface and gravity, omega_max dt <= 1 with
+// omega_max = sqrt(g pi / h) the shortest gravity wave the grid holds, and with surface tension
+// the capillary wave's, dt <= sqrt((rho_l + rho_g) h^3 / (4 pi sigma)) (Brackbill et al. 1992).
 #include <memory>
 #include <optional>
 #include <string>
@@ -105,6 +114,11 @@ class TwoPhaseStepper {
   // p_ += dp; returns the iterations.
   int project(double dt, double tolerance);
   void measure();  // the divergence of the state
+  // The height-function curvature of the cut cells (NaN where the heights do not close) on the
+  // VOF's ghosted box, from c now.
+  void curvature();
+  // out += dt beta sigma kappa_f (c_R - c_L) / delta on the momentum faces.
+  void add_surface_tension(double dt, const double* beta, double* out);
 
   const Scene& scene_;
   const Layout& layout_;
@@ -117,7 +131,9 @@ class TwoPhaseStepper {
   Vec gravity_ = Vec::Zero();
   VecHandle u_, u_local_, tendency_, beta_local_;
   VecHandle p_, dp_, rhs_, div_;
-  VecHandle c_old_local_;                             // c^n on the VOF's ghosted box
+  VecHandle c_old_local_;          // c^n on the VOF's ghosted box
+  std::optional<double> sigma_;    // surface tension (N/m), when the scene has it
+  VecHandle kappa_, kappa_local_;  // curvature (1/m) on the VOF's cells
   std::vector<double> viscous_now_, viscous_before_;  // V^n, V^{n-1} on the owned faces
   double t_ = 0.0, previous_dt_ = 0.0, velocity_scale_ = 1.0;
   TwoPhaseStatistics stats_;

@@ -17,9 +17,10 @@ namespace {
 // Below this distance from 0 or 1 a cell is full or empty: its flux is c times the swept volume,
 // which moves the same liquid to within the distance and needs no plane.
 constexpr double kFull = 1e-12;
+constexpr int kGhostLayers = 3;
 
-// The layout's cells with the same ownership, two ghost layers and the box stencil (the Youngs
-// normal reads the diagonal neighbours).
+// The layout's cells with the same ownership, three ghost layers and the box stencil (the Youngs
+// normal reads the diagonal neighbours, a height function three cells up and down).
 DmHandle fraction_dm(const Layout& layout) {
   DM cells = layout.cell_dm();
   PetscInt n[3], m[3];
@@ -28,13 +29,23 @@ DmHandle fraction_dm(const Layout& layout) {
                        &bt[0], &bt[1], &bt[2], nullptr));
   const PetscInt* l[3] = {nullptr, nullptr, nullptr};
   PX_PETSC(DMDAGetOwnershipRanges(cells, &l[0], &l[1], &l[2]));
+  for (int a = 0; a < layout.dim(); ++a) {
+    for (PetscInt r = 0; r < m[a]; ++r) {
+      if (l[a][r] < kGhostLayers) {
+        throw std::runtime_error(fmt::format(
+            "volume of fluid: a rank holds {} cells along {}; the reconstruction and the height "
+            "functions read {} cells beyond each side (at least {} per rank and axis)",
+            l[a][r], "xyz"[a], kGhostLayers, kGhostLayers));
+      }
+    }
+  }
   DmHandle da;
   if (layout.dim() == 2) {
-    PX_PETSC(DMDACreate2d(world(), bt[0], bt[1], DMDA_STENCIL_BOX, n[0], n[1], m[0], m[1], 1, 2,
-                          l[0], l[1], da.out()));
+    PX_PETSC(DMDACreate2d(world(), bt[0], bt[1], DMDA_STENCIL_BOX, n[0], n[1], m[0], m[1], 1,
+                          kGhostLayers, l[0], l[1], da.out()));
   } else {
     PX_PETSC(DMDACreate3d(world(), bt[0], bt[1], bt[2], DMDA_STENCIL_BOX, n[0], n[1], n[2], m[0],
-                          m[1], m[2], 1, 2, l[0], l[1], l[2], da.out()));
+                          m[1], m[2], 1, kGhostLayers, l[0], l[1], l[2], da.out()));
   }
   PX_PETSC(DMSetUp(da));
   return da;
@@ -138,8 +149,10 @@ void VolumeOfFluid::refresh() {
         c[at.at(i, j, k)] = c[at.at(src[0], src[1], src[2])];
       });
     };
-    if (ghosted_.lo[a] < 0) mirror(-1, 0), mirror(-2, 1);
-    if (ghosted_.hi[a] > n) mirror(n, n - 1), mirror(n + 1, n - 2);
+    for (int g = 1; g <= kGhostLayers; ++g) {
+      if (ghosted_.lo[a] < 0) mirror(-g, g - 1);
+      if (ghosted_.hi[a] > n) mirror(n - 1 + g, n - g);
+    }
   }
 }
 

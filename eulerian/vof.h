@@ -16,9 +16,10 @@
 //    Why split rather than unsplit: the split sweeps are exactly conservative and bounded with a
 //    one-dimensional flux per face, where the unsplit geometric schemes (Rider & Kothe 1998) need
 //    the corner fluxes and a polygon clipping per face, in 3D a polyhedron's.
-// c lives on a DMDA of the layout's cells with two ghost layers (the Youngs normal of a ghost cell
-// is the upwind plane of a face on the rank's edge); a bounded axis mirrors c (no liquid crosses a
-// wall, whose normal velocity is zero).
+// c lives on a DMDA of the layout's cells with three ghost layers (the Youngs normal of a ghost
+// cell is the upwind plane of a face on the rank's edge; a height function of an owned cell sums
+// three cells up and down); a bounded axis mirrors c (no liquid crosses a wall, whose normal
+// velocity is zero).
 #include <array>
 #include <functional>
 #include <string>
@@ -50,9 +51,10 @@ class VolumeOfFluid {
   double stable_dt(const double* u_local) const;
 
   PetscVec fraction() const { return c_; }
-  // c on the ghosted box (two layers, mirrored across walls), current after every change.
+  // c on the ghosted box (three layers, mirrored across walls), current after every change.
   PetscVec fraction_local() const { return c_local_; }
   const IndexBox& ghost_box() const { return ghosted_; }
+  DM dm() const { return dm_; }
   double liquid_volume() const;         // sum of c V over the domain
   std::array<double, 2> range() const;  // min and max of c
   // L1 distance to another fraction field of the same layout: sum |c - other| V.

@@ -50,10 +50,11 @@ Support SphSolver::supports(const Scene& scene) const {
   if (scene.initial_as<GerstnerState>() && scene.domain.dim != 2) {
     return Support::no("the Gerstner wave is two-dimensional");
   }
-  if (scene.initial_as<StandingWaveState>()) {
-    return Support::no(
-        "the standing wave's start (a cosine surface at rest) is built for the "
-        "Eulerian volume of fluid only");
+  if (scene.initial_as<StandingWaveState>() || scene.initial_as<DropState>()) {
+    return Support::no(fmt::format(
+        "the '{}' start (an interface at rest between two fluids) is built for the Eulerian "
+        "volume of fluid only",
+        initial_name(scene.initial)));
   }
   return Support::yes();
 }

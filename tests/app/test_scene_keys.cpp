@@ -607,6 +607,18 @@ std::vector<KeyRun> runs() {
                  EXPECT_LT(s.metrics.at("liquid_volume_error"), 1e-12);
                  EXPECT_TRUE(s.metrics.count("amplitude_error_max"));
                }});
+  // A smaller drop off the centre with twice the surface tension: Laplace's jump 2 sigma / R.
+  r.push_back({.name = "static_drop",
+               .scene = "static-drop",
+               .solver = "eulerian",
+               .sets = {"solvers.eulerian.levels.0={cells: [32, 32]}", "time.end=0.05",
+                        "initial.drop.center=[0.45, 0.55]", "initial.drop.radius=0.15",
+                        "fluid.surface_tension=2.0"},
+               .check = [](const fs::path& dir) {
+                 const Summary s = read_summary(dir / "summary.json");
+                 EXPECT_LT(s.metrics.at("laplace_pressure_error"), 0.05);
+                 EXPECT_LT(s.metrics.at("liquid_volume_error"), 1e-10);
+               }});
   // The shear layer at twice the speed: |u| = U tanh(...) at the start, up to the small sine.
   r.push_back({.name = "shear_layer",
                .scene = "shear-layer-thin",

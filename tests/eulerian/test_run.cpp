@@ -121,9 +121,19 @@ TEST(EulerianRun, BuildsOnlyTheScenesTerms) {
   const Scene channel = load_scene_file(case_file("poiseuille-2d"));
   EXPECT_TRUE(has_term(solver->terms(channel), "body force"));
   EXPECT_TRUE(has_term(solver->terms(channel), "viscous diffusion"));
-  const Support tank = solver->supports(load_scene_file(case_file("hydrostatic-tank")));
-  EXPECT_FALSE(tank.ok);
-  EXPECT_NE(tank.reason.find("free surface"), std::string::npos);
+  // A free surface: the two-phase terms, gravity, and no viscous stress (inviscid water, air by
+  // default inviscid then) nor surface tension (the scene gives none); with sigma, it is built.
+  const Scene tank = load_scene_file(case_file("hydrostatic-tank"),
+                                     {"solvers.eulerian.levels=[{cells: [20, 24]}]"});
+  EXPECT_TRUE(solver->supports(tank).ok);
+  EXPECT_TRUE(has_term(solver->terms(tank), "volume of fluid"));
+  EXPECT_TRUE(has_term(solver->terms(tank), "gravity"));
+  EXPECT_FALSE(has_term(solver->terms(tank), "viscous stress"));
+  EXPECT_FALSE(has_term(solver->terms(tank), "surface tension"));
+  const Scene drop = load_scene_file(case_file("static-drop"));
+  EXPECT_TRUE(has_term(solver->terms(drop), "surface tension"));
+  EXPECT_TRUE(has_term(solver->terms(drop), "viscous stress"));
+  EXPECT_FALSE(has_term(solver->terms(drop), "gravity"));
   const Support fft = solver->supports(
       load_scene_file(case_file("cavity-re100"), {"solvers.eulerian.pressure_solver=fft"}));
   EXPECT_FALSE(fft.ok);

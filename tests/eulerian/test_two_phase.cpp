@@ -98,7 +98,7 @@ TEST(TwoPhase, ThreeDimensionalWaveUniformInZFollowsTheTwoDimensionalOne) {
   const int steps = 100;
   const auto two = wave_history("[[0, -1], [1, 1]]", "", {16, 32, 1}, dt, steps);
   const auto three = wave_history("[[0, -1, 0], [1, 1, 0.125]]",
-                                  ", back: periodic, front: periodic", {16, 32, 2}, dt, steps);
+                                  ", back: periodic, front: periodic", {16, 32, 4}, dt, steps);
   const ViscousStandingWave exact(2.0 * std::numbers::pi, 0.01, 1000.0, 1.2, 9.81);
   double worst = 0.0, error = 0.0;
   for (int n = 0; n < steps; ++n) {
