@@ -15,15 +15,19 @@ namespace parallax::eulerian {
 // D u on this rank's cells: `div` is the cell DMDA's owned array.
 void divergence(const Layout& layout, const double* u_local, double* div);
 
-// out += scale * G p on the momentum faces (the faces the momentum equation advances).
-void add_gradient(const Layout& layout, const double* p_local, double scale, double* out);
+// out += scale * beta * G p on the momentum faces (the faces the momentum equation advances);
+// beta, when given, a coefficient per face in the layout's ghosted face array (1 / rho of a
+// two-phase flow), else 1.
+void add_gradient(const Layout& layout, const double* p_local, double scale, double* out,
+                  const double* beta = nullptr);
 
 // u_out = u_local on this rank's faces (u_out the face DMDA's owned array).
 void copy_owned_faces(const Layout& layout, const double* u_local, double* u_out);
 
-// u_out = u_local - dt G phi on the free faces (momentum and outflow faces); every other entry
-// of u_out copies u_local (given boundary faces, ghosts beyond the walls).
+// u_out = u_local - dt beta G phi on the free faces (momentum and outflow faces); every other
+// entry of u_out copies u_local (given boundary faces, ghosts beyond the walls). beta as above.
 void correct_velocity(const Layout& layout, const BoundaryConditions& bc, const double* u_local,
-                      const double* phi_local, double dt, double* u_out);
+                      const double* phi_local, double dt, double* u_out,
+                      const double* beta = nullptr);
 
 }  // namespace parallax::eulerian

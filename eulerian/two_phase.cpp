@@ -300,8 +300,9 @@ void TwoPhaseStepper::advance(double dt) {
   {
     WriteArray tend(tendency_);
     {
-      ReadArray beta(beta_local_);
-      add_pressure_gradient(p_, beta.data(), -dt, tend.data());
+      const VecHandle p_local = local_cells(p_);
+      ReadArray beta(beta_local_), p(p_local);
+      add_gradient(layout_, p.data(), -dt, tend.data(), beta.data());
     }
     {
       ReadArray u(u_local_);
@@ -354,38 +355,12 @@ void TwoPhaseStepper::advance(double dt) {
   stats_.divergence_max = std::max(stats_.divergence_max, stats_.divergence);
 }
 
-void TwoPhaseStepper::add_pressure_gradient(PetscVec p, const double* beta, double scale,
-                                            double* out) const {
-  VecHandle p_local;
-  PX_PETSC(DMCreateLocalVector(layout_.cell_dm(), p_local.out()));
-  PX_PETSC(DMGlobalToLocal(layout_.cell_dm(), p, INSERT_VALUES, p_local));
-  ReadArray pl(p_local);
-  const int dim = layout_.dim();
-  const Strides owned(layout_.owned_faces()), local(layout_.ghost_faces()),
-      cells(layout_.ghost_cells());
-  for (int d = 0; d < dim; ++d) {
-    const Axis& ax = layout_.axis(d);
-    for_each(layout_.momentum_faces(d), [&](int i, int j, int k) {
-      const int idx[3] = {i, j, k};
-      const long c = cells.at(i, j, k);
-      out[owned.at(i, j, k) * dim + d] += scale * beta[local.at(i, j, k) * dim + d] *
-                                          (pl[c] - pl[c - cells.step[d]]) / ax.spacing(idx[d]);
-    });
-    for (int upper = 0; upper < 2; ++upper) {
-      const Side side = static_cast<Side>(2 * d + upper);
-      if (!bc_.outflow(side)) continue;
-      IndexBox range = layout_.domain_faces(d);
-      const int face = upper ? ax.n() : 0, cell = upper ? ax.n() - 1 : 0;
-      if (range.lo[d] > face || range.hi[d] <= face) continue;
-      range.lo[d] = face, range.hi[d] = face + 1;
-      const double half = 0.5 * ax.width(cell), sign = upper ? -1.0 : 1.0;
-      const long to_cell = (cell - face) * cells.step[d];
-      for_each(range, [&](int i, int j, int k) {
-        out[owned.at(i, j, k) * dim + d] += scale * beta[local.at(i, j, k) * dim + d] * sign *
-                                            pl[cells.at(i, j, k) + to_cell] / half;
-      });
-    }
-  }
+// p on the cell DMDA's ghosted array.
+VecHandle TwoPhaseStepper::local_cells(PetscVec p) const {
+  VecHandle local;
+  PX_PETSC(DMCreateLocalVector(layout_.cell_dm(), local.out()));
+  PX_PETSC(DMGlobalToLocal(layout_.cell_dm(), p, INSERT_VALUES, local));
+  return local;
 }
 
 int TwoPhaseStepper::project(double dt, double tolerance) {
@@ -405,10 +380,10 @@ int TwoPhaseStepper::project(double dt, double tolerance) {
   PX_PETSC(VecZeroEntries(dp_));
   const int its = poisson_->solve(rhs_, dp_, tolerance);
   {
-    ReadArray ul(u_local_), beta(beta_local_);
+    const VecHandle dp_local = local_cells(dp_);
+    ReadArray ul(u_local_), beta(beta_local_), dp(dp_local);
     WriteArray u(u_);
-    copy_owned_faces(layout_, ul.data(), u.data());
-    add_pressure_gradient(dp_, beta.data(), -dt, u.data());
+    correct_velocity(layout_, bc_, ul.data(), dp.data(), dt, u.data(), beta.data());
   }
   PX_PETSC(VecAXPY(p_, 1.0, dp_));
   return its;

@@ -108,8 +108,7 @@ class TwoPhaseStepper {
   void viscous_stress(const double* u, const double* c, std::vector<double>& out) const;
   // beta = 1 / rho_f on every face of the ghosted face array, from the mean of two fractions.
   void face_coefficient(const double* c_old, const double* c_new, double* beta) const;
-  // out += scale beta G p on the momentum and outflow faces (p = 0 beyond an outflow).
-  void add_pressure_gradient(PetscVec p, const double* beta, double scale, double* out) const;
+  VecHandle local_cells(PetscVec p) const;  // p on the cell DMDA's ghosted array
   // The projection of u_local_ (u*, boundary values set): M_beta dp = -V D u* / dt into u_,
   // p_ += dp; returns the iterations.
   int project(double dt, double tolerance);
